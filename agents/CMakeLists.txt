@@ -1,0 +1,1 @@
+# fullcycle_agents: torch::nn Q-networks, replay, DQN / Double / Dueling learners.

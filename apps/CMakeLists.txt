@@ -1,0 +1,1 @@
+# Thin mains: parse CLI11 flags, load the config, call lib.

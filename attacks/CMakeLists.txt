@@ -1,0 +1,1 @@
+# fullcycle_attacks: env decorators and the observation attack (issue 4).

@@ -1,0 +1,61 @@
+// The native highway-env 1.12.1 `highway-v0` / `highway-fast-v0`: reset, step, observation,
+// reward, termination and info, bit for bit (highway/SPEC.md).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "env/config.h"
+#include "env/numpy_rng.h"
+#include "env/types.h"
+#include "env/vehicle.h"
+
+namespace fullcycle::env {
+
+// Everything that changes during an episode. Copy it to save, assign it back to restore.
+struct EnvState {
+  std::vector<Vehicle> vehicles;  // road order: the ego first, then traffic in spawn order
+  double time = 0.0;              // [s] advanced by 1 / policy_frequency per step
+  std::int64_t sim_steps = 0;     // simulation frames since reset
+  NumpyRng rng;                   // the env's np_random
+  bool episode_started = false;   // a reset happened
+};
+
+class HighwayEnv : public Env {
+ public:
+  // Throws ConfigError if the config is invalid.
+  explicit HighwayEnv(HighwayConfig config);
+
+  ResetResult Reset(std::optional<std::uint64_t> seed) override;
+  StepResult Step(int action) override;
+  EnvSpec Spec() const override;
+
+  const HighwayConfig& config() const { return config_; }
+  const EnvState& state() const { return state_; }
+  // Restores a state saved from this env (same config).
+  void set_state(const EnvState& state) { state_ = state; }
+
+  const Vehicle& ego() const { return state_.vehicles.front(); }
+  // Whether a vehicle is on the road (on its closest lane, no margin).
+  bool OnRoad(const Vehicle& vehicle) const;
+
+  // Observation, reward terms and info of the current state (what reset/step report).
+  std::vector<float> Observe() const;
+  RewardTerms ComputeRewardTerms() const;
+  double ComputeReward(const RewardTerms& terms) const;
+
+  // For decorators that put stationary vehicles on the road: appended to the road's list.
+  void AddStaticVehicle(double x, int lane);
+  // Removes the vehicle at `index` (not the ego), keeping the order of the others.
+  void RemoveVehicle(std::size_t index);
+
+ private:
+  void SpawnVehicles();
+  void SimulateFrame(bool first_frame, int action);
+
+  HighwayConfig config_;
+  EnvState state_;
+};
+
+}  // namespace fullcycle::env

@@ -1,0 +1,66 @@
+// The small plain interface every environment (and every decorator of one) speaks.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace fullcycle::env {
+
+// Meta-actions of highway-env's DiscreteMetaAction.
+enum Action : int { kLaneLeft = 0, kIdle = 1, kLaneRight = 2, kFaster = 3, kSlower = 4 };
+inline constexpr int kNumActions = 5;
+
+// The four raw reward terms of highway-env's `_rewards` (unweighted).
+struct RewardTerms {
+  double collision = 0.0;   // 1 if the ego crashed
+  double right_lane = 0.0;  // target lane id / max(lanes - 1, 1)
+  double high_speed = 0.0;  // forward speed mapped by reward_speed_range, clipped to [0, 1]
+  double on_road = 0.0;     // 1 if the ego is on the road
+};
+
+// highway-env's `info` dict.
+struct Info {
+  double speed = 0.0;   // [m/s] ego speed
+  bool crashed = false;
+  int action = -1;      // the action passed to step (-1 after reset)
+  RewardTerms rewards;
+};
+
+// What reset returns.
+struct ResetResult {
+  std::vector<float> obs;  // row-major, rows x features
+  Info info;
+};
+
+// What step returns. Terminated and truncated stay separate.
+struct StepResult {
+  std::vector<float> obs;  // row-major, rows x features
+  double reward = 0.0;
+  bool terminated = false;
+  bool truncated = false;
+  Info info;
+};
+
+// Shape and bounds of the observation and the number of actions.
+struct EnvSpec {
+  int obs_rows = 5;
+  int obs_features = 5;
+  float obs_low = -1.0f;   // lower bound of every entry (-inf when unbounded)
+  float obs_high = 1.0f;   // upper bound of every entry (+inf when unbounded)
+  int num_actions = kNumActions;
+  int ObsSize() const { return obs_rows * obs_features; }
+};
+
+// The environment interface; decorators implement it too and override only what they change.
+class Env {
+ public:
+  virtual ~Env() = default;
+  // Starts an episode; a seed re-seeds the generator, none continues its stream.
+  virtual ResetResult Reset(std::optional<std::uint64_t> seed) = 0;
+  // Advances one policy step. Throws std::out_of_range for an action outside 0..4.
+  virtual StepResult Step(int action) = 0;
+  virtual EnvSpec Spec() const = 0;
+};
+
+}  // namespace fullcycle::env

@@ -1,0 +1,1 @@
+# fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Installs FullCycle's build and run dependencies from Debian 12 packages (idempotent).
+# Run as root (or with sudo available). Does nothing when everything is already installed.
+set -euo pipefail
+
+packages=(
+  build-essential cmake
+  libtorch-dev libeigen3-dev libcli11-dev libspdlog-dev libyaml-cpp-dev catch2
+  nlohmann-json3-dev
+  libopenblas0-pthread  # LibTorch links libblas.so.3; the reference BLAS is 3-4x slower
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then
+  command -v sudo >/dev/null || { echo "install-deps: need root or sudo to install: ${missing[*]}" >&2; exit 1; }
+  sudo="sudo"
+fi
+echo "install-deps: installing ${missing[*]}"
+$sudo apt-get update -q
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"

@@ -1,0 +1,24 @@
+# The test suite: Catch2 v2 (Debian's catch2), one executable per test file, run by CTest.
+find_package(Catch2 REQUIRED)
+
+add_library(fullcycle_test_main STATIC test_main.cc)
+target_link_libraries(fullcycle_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(fullcycle_test_main PUBLIC
+  FULLCYCLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  FULLCYCLE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+
+# fullcycle_add_test(<name> <source> LIBS <libs...>): one test executable registered with CTest.
+function(fullcycle_add_test name source)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE fullcycle_test_main ${ARG_LIBS})
+  fullcycle_set_warnings(${name})
+  add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
+endfunction()
+
+add_subdirectory(env)
+if(FULLCYCLE_WITH_TORCH)
+  add_subdirectory(agents)
+endif()
+add_subdirectory(lib)

@@ -1,0 +1,1 @@
+fullcycle_add_test(numpy_rng_test numpy_rng_test.cc LIBS fullcycle_env)
