@@ -11,6 +11,8 @@ endfunction()
 
 # fullcycle_exact_math(<target>): IEEE-faithful arithmetic for the bit-exact simulator.
 # No FMA contraction, no fast-math; glibc <cmath> is what highway-env's NumPy calls in libm mode.
+# -fno-builtin-pow: GCC otherwise folds pow(x, 2.0) into x * x, which differs from glibc's pow
+# (what NumPy calls) in the last bit for some x.
 function(fullcycle_exact_math target)
-  target_compile_options(${target} PRIVATE -ffp-contract=off -fno-fast-math)
+  target_compile_options(${target} PRIVATE -ffp-contract=off -fno-fast-math -fno-builtin-pow)
 endfunction()

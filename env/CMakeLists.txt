@@ -1,8 +1,13 @@
 # fullcycle_env: the native highway model. No LibTorch; knows nothing of agents.
 add_library(fullcycle_env
+  collision.cc
   config.cc
+  dynamics.cc
   highway_env.cc
+  idm.cc
+  neighbours.cc
   numpy_rng.cc
+  observation.cc
 )
 target_include_directories(fullcycle_env PUBLIC ${PROJECT_SOURCE_DIR})
 fullcycle_set_warnings(fullcycle_env)

@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "env/config.h"
+#include "env/dynamics.h"
+#include "env/neighbours.h"
 #include "env/numpy_rng.h"
 #include "env/types.h"
 #include "env/vehicle.h"
@@ -52,10 +54,16 @@ class HighwayEnv : public Env {
 
  private:
   void SpawnVehicles();
+  // x of a vehicle created by create_random with this speed and spacing factor (draws jitter).
+  double SpawnX(double speed, double spacing);
   void SimulateFrame(bool first_frame, int action);
+  Info MakeInfo(int action) const;
 
   HighwayConfig config_;
+  Road road_;
+  EgoParams ego_params_;
   EnvState state_;
+  LaneIndex lane_index_;  // per-frame scratch of the neighbour search
 };
 
 }  // namespace fullcycle::env

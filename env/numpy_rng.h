@@ -8,7 +8,7 @@
 
 namespace fullcycle::env {
 
-using Uint128 = unsigned __int128;
+__extension__ typedef unsigned __int128 Uint128;  // PCG64 state words
 
 // NumPy SeedSequence(entropy).generate_state(n_words) for a non-negative integer entropy.
 std::array<std::uint32_t, 8> SeedSequenceState(std::uint64_t entropy);

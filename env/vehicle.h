@@ -26,6 +26,8 @@ struct Vehicle {
   double x = 0.0;        // [m] longitudinal world position
   double y = 0.0;        // [m] lateral world position (grows towards higher lane ids)
   double heading = 0.0;  // [rad] from +x towards +y, never wrapped
+  double cos_h = 1.0;    // cos(heading), kept in step with heading (saves libm calls)
+  double sin_h = 0.0;    // sin(heading), kept in step with heading
   double speed = 0.0;    // [m/s]
   double steering = 0.0;      // [rad] stored action
   double acceleration = 0.0;  // [m/s^2] stored action
@@ -41,6 +43,11 @@ struct Vehicle {
   double impact_y = 0.0;      // [m]
   bool check_collisions = true;  // false for traffic in highway-fast-v0
   bool collidable = true;
+
+  double vx() const { return speed * cos_h; }  // highway-env `velocity` = speed * direction
+  double vy() const { return speed * sin_h; }
+  // Whether the vehicle runs the ControlledVehicle controllers (ego and IDM traffic).
+  bool IsControlled() const { return kind != VehicleKind::kStatic; }
 };
 
 }  // namespace fullcycle::env

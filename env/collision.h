@@ -1,0 +1,18 @@
+// highway-env 1.12.1 collisions: broad phase on centre distance, then a swept separating-axis
+// test of the two rectangles (utils.are_polygons_intersecting), with impacts.
+#pragma once
+
+#include <vector>
+
+#include "env/vehicle.h"
+
+namespace fullcycle::env {
+
+// RoadObject.handle_collisions(a, b, dt) for a earlier than b in road order.
+void HandleCollision(Vehicle& a, Vehicle& b, double dt);
+
+// Road.step's collision pass over all pairs i < j in road order, pruned to the pairs whose
+// longitudinal gap can pass the broad phase (the result is the same as testing every pair).
+void HandleCollisions(std::vector<Vehicle>& vehicles, double dt);
+
+}  // namespace fullcycle::env

@@ -1,0 +1,115 @@
+// Kinematic bicycle model, lane-following steering and the ego's meta-actions
+// (highway-env 1.12.1 Vehicle, ControlledVehicle, MDPVehicle).
+#include "env/dynamics.h"
+
+#include <cmath>
+
+#include "env/math_util.h"
+#include "env/types.h"
+
+namespace fullcycle::env {
+namespace {
+
+constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bicycle model
+
+}  // namespace
+
+int Road::ClosestLane(double x, double y, double heading) const {
+  // distance_with_heading = |r| + max(s - L, 0) + max(-s, 0) + |wrap(heading - 0)|, summed in
+  // that order; the first minimum in lane order wins.
+  const double beyond_end = PyMax(x - kLaneLength, 0.0);
+  const double before_start = PyMax(0.0 - x, 0.0);
+  const double angle = std::fabs(WrapToPi(heading - 0.0));
+  int best_lane = 0;
+  double best = 0.0;
+  for (int lane = 0; lane < lanes_count; ++lane) {
+    const double distance = std::fabs(Lateral(y, lane)) + beyond_end + before_start + angle;
+    if (lane == 0 || distance < best) {
+      best = distance;
+      best_lane = lane;
+    }
+  }
+  return best_lane;
+}
+
+int SpeedToIndex(double speed, const std::vector<double>& target_speeds) {
+  const int n = static_cast<int>(target_speeds.size());
+  if (n < 2) return 0;
+  const double x = (speed - target_speeds.front()) / (target_speeds.back() - target_speeds.front());
+  const double index = Clip(std::nearbyint(x * (n - 1)), 0.0, n - 1.0);
+  return static_cast<int>(index);
+}
+
+double SteeringControl(const Vehicle& vehicle, int target_lane) {
+  const double lateral = Road::Lateral(vehicle.y, target_lane);
+  const double lateral_speed_command = -kKpLateral * lateral;
+  const double heading_command =
+      Asin(Clip(lateral_speed_command / NotZero(vehicle.speed), -1.0, 1.0));
+  // The lane heading ahead is 0 on a straight road.
+  const double heading_ref = 0.0 + Clip(heading_command, -kPi / 4, kPi / 4);
+  const double heading_rate_command = kKpHeading * WrapToPi(heading_ref - vehicle.heading);
+  const double slip_angle_command =
+      Asin(Clip(kHalfLength / NotZero(vehicle.speed) * heading_rate_command, -1.0, 1.0));
+  const double steering = Atan(2 * Tan(slip_angle_command));
+  return Clip(steering, -kMaxSteeringAngle, kMaxSteeringAngle);
+}
+
+void ApplyMetaAction(Vehicle& ego, int action, const Road& road, const EgoParams& params) {
+  if (action == kFaster || action == kSlower) {
+    const int step = action == kFaster ? 1 : -1;
+    const int last = static_cast<int>(params.target_speeds.size()) - 1;
+    int index = SpeedToIndex(ego.speed, params.target_speeds) + step;
+    index = index < 0 ? 0 : (index > last ? last : index);
+    ego.speed_index = index;
+    ego.target_speed = params.target_speeds[static_cast<std::size_t>(index)];
+    return;
+  }
+  if (action == kLaneLeft || action == kLaneRight) {
+    // The new target is computed from the current target lane, clipped to the road.
+    int lane = ego.target_lane + (action == kLaneRight ? 1 : -1);
+    lane = lane < 0 ? 0 : (lane > road.lanes_count - 1 ? road.lanes_count - 1 : lane);
+    if (Road::IsReachableFrom(ego.x, ego.y, lane)) ego.target_lane = lane;
+  }
+}
+
+void EgoControl(Vehicle& ego, const EgoParams& params) {
+  ego.steering = Clip(SteeringControl(ego, ego.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
+  double acceleration = params.kp_a * (ego.target_speed - ego.speed);
+  if (params.braking_factor != 1.0 && acceleration < 0) acceleration *= params.braking_factor;
+  ego.acceleration = acceleration;
+}
+
+void KinematicStep(Vehicle& vehicle, double dt, const Road& road) {
+  if (vehicle.kind == VehicleKind::kStatic) return;  // obstacles never move
+  // clip_actions
+  if (vehicle.crashed) {
+    vehicle.steering = 0.0;
+    vehicle.acceleration = -1.0 * vehicle.speed;
+  }
+  if (vehicle.speed > kMaxSpeed) {
+    vehicle.acceleration = PyMin(vehicle.acceleration, 1.0 * (kMaxSpeed - vehicle.speed));
+  } else if (vehicle.speed < kMinSpeed) {
+    vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinSpeed - vehicle.speed));
+  }
+
+  const double beta = Atan(0.5 * Tan(vehicle.steering));
+  const double course = vehicle.heading + beta;
+  vehicle.x += (vehicle.speed * Cos(course)) * dt;
+  vehicle.y += (vehicle.speed * Sin(course)) * dt;
+  if (vehicle.has_impact) {
+    vehicle.x += vehicle.impact_x;
+    vehicle.y += vehicle.impact_y;
+    vehicle.crashed = true;
+    vehicle.has_impact = false;
+  }
+  const double heading_before = vehicle.heading;
+  vehicle.heading += ((vehicle.speed * Sin(beta)) / kHalfLength) * dt;
+  if (vehicle.heading != heading_before) {
+    vehicle.cos_h = Cos(vehicle.heading);
+    vehicle.sin_h = Sin(vehicle.heading);
+  }
+  vehicle.speed += vehicle.acceleration * dt;
+  vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+}
+
+}  // namespace fullcycle::env

@@ -1,0 +1,106 @@
+// IDM (Treiber et al.) car following and MOBIL (Kesting et al.) lane changes as highway-env
+// 1.12.1 IDMVehicle implements them, politeness 0.
+#include "env/idm.h"
+
+#include <cmath>
+
+#include "env/dynamics.h"
+#include "env/math_util.h"
+
+namespace fullcycle::env {
+namespace {
+
+// 2 sqrt(a * -b) of the desired gap: 2 * np.sqrt(15.0).
+const double kTwoSqrtAb = 2 * std::sqrt(-kIdmComfortAccMax * kIdmComfortAccMin);
+
+const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
+  return index == kNoVehicle ? nullptr : &vehicles[static_cast<std::size_t>(index)];
+}
+
+// MOBIL: is a change of vehicles[self] to `lane` safe and advantageous enough?
+bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, const Road& road,
+           const LaneIndex& lanes) {
+  const Vehicle& me = vehicles[static_cast<std::size_t>(self)];
+  const Neighbours target = lanes.Find(vehicles, self, lane);
+  // Safety: the new follower must not brake harder than allowed. (The politeness terms are
+  // multiplied by POLITENESS = 0 and do not change the decision.)
+  const double new_following_pred_a =
+      IdmAcceleration(At(vehicles, target.rear), &me, me.delta, road.speed_limit);
+  if (new_following_pred_a < -kLaneChangeMaxBrakingImposed) return false;
+  const Neighbours own = lanes.Find(vehicles, self, me.lane);
+  const double self_pred_a =
+      IdmAcceleration(&me, At(vehicles, target.front), me.delta, road.speed_limit);
+  const double self_a = IdmAcceleration(&me, At(vehicles, own.front), me.delta, road.speed_limit);
+  return !(self_pred_a - self_a < kLaneChangeMinAccGain);
+}
+
+// IDMVehicle.change_lane_policy: abort a change that cuts in before a vehicle targeting the
+// same lane, or every LANE_CHANGE_DELAY decide a new one with MOBIL (left first, then right).
+void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, const Road& road,
+                      const LaneIndex& lanes) {
+  Vehicle& me = vehicles[static_cast<std::size_t>(self)];
+  if (me.lane != me.target_lane) {
+    for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
+      const Vehicle& other = vehicles[static_cast<std::size_t>(i)];
+      if (i == self || other.lane == me.target_lane || !other.IsControlled() ||
+          other.target_lane != me.target_lane) {
+        continue;
+      }
+      const double d = other.x - me.x;
+      const double d_star = DesiredGap(me, other);
+      if (0 < d && d < d_star) {
+        me.target_lane = me.lane;
+        break;
+      }
+    }
+    return;
+  }
+  if (!(kLaneChangeDelay < me.timer)) return;
+  me.timer = 0.0;
+  const int side_lanes[2] = {me.lane - 1, me.lane + 1};
+  for (int lane : side_lanes) {
+    if (lane < 0 || lane >= road.lanes_count) continue;
+    if (!Road::IsReachableFrom(me.x, me.y, lane)) continue;
+    if (std::fabs(me.speed) < 1) continue;
+    if (Mobil(vehicles, self, lane, road, lanes)) me.target_lane = lane;
+  }
+}
+
+}  // namespace
+
+double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit) {
+  if (ego == nullptr) return 0.0;
+  const double target_speed = Clip(ego->target_speed, 0.0, speed_limit);
+  double acceleration =
+      kIdmComfortAccMax *
+      (1 - std::pow(PyMax(ego->speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+  if (front != nullptr) {
+    const double d = front->x - ego->x;
+    acceleration -= kIdmComfortAccMax * std::pow(DesiredGap(*ego, *front) / NotZero(d), 2.0);
+  }
+  return acceleration;
+}
+
+double DesiredGap(const Vehicle& ego, const Vehicle& front) {
+  const double dv = (ego.vx() - front.vx()) * ego.cos_h + (ego.vy() - front.vy()) * ego.sin_h;
+  return kIdmDistanceWanted + ego.speed * kIdmTimeWanted + ego.speed * dv / kTwoSqrtAb;
+}
+
+void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes) {
+  Vehicle& me = vehicles[static_cast<std::size_t>(self)];
+  if (me.crashed) return;
+  ChangeLanePolicy(vehicles, self, road, lanes);
+  me.steering =
+      Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
+  const Neighbours own = lanes.Find(vehicles, self, me.lane);
+  double acceleration =
+      IdmAcceleration(&me, At(vehicles, own.front), me.delta, road.speed_limit);
+  if (me.lane != me.target_lane) {
+    const Neighbours target = lanes.Find(vehicles, self, me.target_lane);
+    acceleration = PyMin(acceleration, IdmAcceleration(&me, At(vehicles, target.front), me.delta,
+                                                       road.speed_limit));
+  }
+  me.acceleration = Clip(acceleration, -kIdmAccMax, kIdmAccMax);
+}
+
+}  // namespace fullcycle::env

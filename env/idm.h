@@ -1,0 +1,35 @@
+// Traffic behaviour of highway-env 1.12.1 IDMVehicle: IDM longitudinal control and MOBIL lane
+// changes, evaluated sequentially in road order.
+#pragma once
+
+#include <vector>
+
+#include "env/neighbours.h"
+#include "env/road.h"
+#include "env/vehicle.h"
+
+namespace fullcycle::env {
+
+// IDMVehicle class constants.
+inline constexpr double kIdmAccMax = 6.0;            // [m/s^2] final clip of the command
+inline constexpr double kIdmComfortAccMax = 3.0;     // [m/s^2] a
+inline constexpr double kIdmComfortAccMin = -5.0;    // [m/s^2] b
+inline constexpr double kIdmDistanceWanted = 5.0 + kVehicleLength;  // [m] jam distance d0
+inline constexpr double kIdmTimeWanted = 1.5;        // [s] T
+inline constexpr double kIdmDeltaLow = 3.5;          // exponent range drawn at spawn
+inline constexpr double kIdmDeltaHigh = 4.5;
+inline constexpr double kLaneChangeMinAccGain = 0.2;       // [m/s^2]
+inline constexpr double kLaneChangeMaxBrakingImposed = 2.0;  // [m/s^2]
+inline constexpr double kLaneChangeDelay = 1.0;            // [s]
+
+// IDM acceleration of `ego` following `front` (either may be null), with the calling vehicle's
+// exponent `delta`.
+double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit);
+
+// IDM desired gap d* of `ego` behind `front` (projected relative speed; may be negative).
+double DesiredGap(const Vehicle& ego, const Vehicle& front);
+
+// IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration.
+void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes);
+
+}  // namespace fullcycle::env

@@ -1,0 +1,61 @@
+// Scalar helpers with highway-env / NumPy semantics (utils.lmap, not_zero, wrap_to_pi, np.clip),
+// and trigonometry that skips the libm call where the result is exact (argument +-0).
+#pragma once
+
+#include <cmath>
+#include <numbers>
+
+namespace fullcycle::env {
+
+inline constexpr double kPi = std::numbers::pi;
+
+// np.clip(x, lo, hi) for finite values: min(max(x, lo), hi) with NumPy's comparison order.
+inline double Clip(double x, double lo, double hi) {
+  const double t = x > lo ? x : lo;
+  return t < hi ? t : hi;
+}
+
+// Python's min(a, b) / max(a, b): the first argument wins ties.
+inline double PyMin(double a, double b) { return b < a ? b : a; }
+inline double PyMax(double a, double b) { return b > a ? b : a; }
+
+// utils.lmap: y0 + (v - x0) * (y1 - y0) / (x1 - x0), evaluated left to right.
+inline double Lmap(double v, double x0, double x1, double y0, double y1) {
+  return y0 + ((v - x0) * (y1 - y0)) / (x1 - x0);
+}
+
+// utils.not_zero with eps = 0.01.
+inline double NotZero(double x) {
+  constexpr double kEps = 1e-2;
+  if (std::fabs(x) > kEps) return x;
+  return x >= 0 ? kEps : -kEps;
+}
+
+// Python float modulo: the result has the sign of the divisor, zero is +0 for b > 0.
+inline double PyMod(double a, double b) {
+  double m = std::fmod(a, b);
+  if (m != 0.0) {
+    if ((b < 0) != (m < 0)) m += b;
+  } else {
+    m = std::copysign(0.0, b);
+  }
+  return m;
+}
+
+// utils.wrap_to_pi: ((x + pi) mod 2 pi) - pi.
+inline double WrapToPi(double x) {
+  if (x == 0.0) return 0.0;  // ((0 + pi) mod 2 pi) - pi is exactly +0
+  return PyMod(x + kPi, 2.0 * kPi) - kPi;
+}
+
+// libm functions with their exact value at +-0 returned without the call.
+inline double Sin(double x) { return x == 0.0 ? x : std::sin(x); }
+inline double Cos(double x) { return x == 0.0 ? 1.0 : std::cos(x); }
+inline double Tan(double x) { return x == 0.0 ? x : std::tan(x); }
+inline double Atan(double x) { return x == 0.0 ? x : std::atan(x); }
+inline double Asin(double x) { return x == 0.0 ? x : std::asin(x); }
+
+// sqrt(dx*dx + dy*dy): what np.linalg.norm gives for a 2-vector.
+inline double Norm2(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }
+
+}  // namespace fullcycle::env

@@ -1,0 +1,36 @@
+// The straight multi-lane road of highway-env's `straight_road_network`: lane geometry helpers.
+#pragma once
+
+namespace fullcycle::env {
+
+inline constexpr double kLaneWidth = 4.0;        // [m] AbstractLane.DEFAULT_WIDTH
+inline constexpr double kLaneLength = 10000.0;   // [m]
+inline constexpr double kLaneVehicleLength = 5.0;  // [m] AbstractLane.VEHICLE_LENGTH
+
+// Lane i runs from (0, 4 i) to (10000, 4 i) with heading 0. In its local frame a world point
+// (x, y) has s = x and r = y - 4 i exactly.
+struct Road {
+  int lanes_count = 4;
+  double speed_limit = 30.0;  // [m/s]
+
+  static double LaneCenter(int lane) { return static_cast<double>(lane) * kLaneWidth; }
+  static double Lateral(double y, int lane) { return y - LaneCenter(lane); }
+
+  // lane.on_lane(p, margin): |r| <= w/2 + margin and -5 <= s < L + 5.
+  static bool OnLane(double x, double y, int lane, double margin) {
+    const double r = Lateral(y, lane);
+    return (r < 0 ? -r : r) <= kLaneWidth / 2 + margin && -kLaneVehicleLength <= x &&
+           x < kLaneLength + kLaneVehicleLength;
+  }
+
+  // lane.is_reachable_from(p): |r| <= 2 w and 0 <= s < L + 5.
+  static bool IsReachableFrom(double x, double y, int lane) {
+    const double r = Lateral(y, lane);
+    return (r < 0 ? -r : r) <= 2 * kLaneWidth && 0 <= x && x < kLaneLength + kLaneVehicleLength;
+  }
+
+  // network.get_closest_lane_index: argmin over lanes of lane.distance_with_heading.
+  int ClosestLane(double x, double y, double heading) const;
+};
+
+}  // namespace fullcycle::env
