@@ -2,6 +2,7 @@
 // utils.are_polygons_intersecting).
 #include "env/collision.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -126,19 +127,44 @@ void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
   if (sat.intersecting) a.crashed = b.crashed = true;
 }
 
-void HandleCollisions(std::vector<Vehicle>& vehicles, double dt) {
-  const std::size_t n = vehicles.size();
+void HandleCollisions(std::vector<Vehicle>& vehicles, double dt, CollisionScratch& scratch) {
+  const int n = static_cast<int>(vehicles.size());
   double max_speed = 0.0;
   for (const Vehicle& v : vehicles) max_speed = std::fmax(max_speed, std::fabs(v.speed));
   // No pair farther apart in x than this can pass the broad phase (with a safety margin for
   // the rounding of the norm).
   const double reach = (kVehicleDiagonal + max_speed * std::fabs(dt)) * (1 + 1e-9) + 1e-9;
-  for (std::size_t i = 0; i < n; ++i) {
-    Vehicle& a = vehicles[i];
-    for (std::size_t j = i + 1; j < n; ++j) {
-      if (std::fabs(vehicles[j].x - a.x) > reach) continue;
-      HandleCollision(a, vehicles[j], dt);
+
+  // Sweep along x (insertion sort: the order barely changes between frames), collect the
+  // close pairs, then handle them in highway-env's (i, j) road order.
+  std::vector<int>& order = scratch.order;
+  if (static_cast<int>(order.size()) != n) {
+    order.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+  }
+  auto x_of = [&](int i) { return vehicles[static_cast<std::size_t>(i)].x; };
+  for (int k = 1; k < n; ++k) {
+    const int moving = order[static_cast<std::size_t>(k)];
+    int m = k;
+    while (m > 0 && x_of(order[static_cast<std::size_t>(m - 1)]) > x_of(moving)) {
+      order[static_cast<std::size_t>(m)] = order[static_cast<std::size_t>(m - 1)];
+      --m;
     }
+    order[static_cast<std::size_t>(m)] = moving;
+  }
+  std::vector<std::pair<int, int>>& pairs = scratch.pairs;
+  pairs.clear();
+  for (int k = 0; k < n; ++k) {
+    const int i = order[static_cast<std::size_t>(k)];
+    for (int m = k + 1; m < n && x_of(order[static_cast<std::size_t>(m)]) - x_of(i) <= reach; ++m) {
+      const int j = order[static_cast<std::size_t>(m)];
+      pairs.emplace_back(i < j ? i : j, i < j ? j : i);
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [i, j] : pairs) {
+    HandleCollision(vehicles[static_cast<std::size_t>(i)], vehicles[static_cast<std::size_t>(j)],
+                    dt);
   }
 }
 

@@ -2,6 +2,7 @@
 // test of the two rectangles (utils.are_polygons_intersecting), with impacts.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "env/vehicle.h"
@@ -11,8 +12,14 @@ namespace fullcycle::env {
 // RoadObject.handle_collisions(a, b, dt) for a earlier than b in road order.
 void HandleCollision(Vehicle& a, Vehicle& b, double dt);
 
+// Reusable buffers of the collision pass (no allocation per frame once warm).
+struct CollisionScratch {
+  std::vector<int> order;                  // vehicle indices sorted by x
+  std::vector<std::pair<int, int>> pairs;  // candidate pairs of the current frame
+};
+
 // Road.step's collision pass over all pairs i < j in road order, pruned to the pairs whose
 // longitudinal gap can pass the broad phase (the result is the same as testing every pair).
-void HandleCollisions(std::vector<Vehicle>& vehicles, double dt);
+void HandleCollisions(std::vector<Vehicle>& vehicles, double dt, CollisionScratch& scratch);
 
 }  // namespace fullcycle::env

@@ -20,6 +20,15 @@ int Road::ClosestLane(double x, double y, double heading) const {
   const double beyond_end = PyMax(x - kLaneLength, 0.0);
   const double before_start = PyMax(0.0 - x, 0.0);
   const double angle = std::fabs(WrapToPi(heading - 0.0));
+  if (beyond_end == 0.0 && before_start == 0.0 && angle == 0.0) {
+    // Then the distance is |r| exactly: the nearest centre, a tie going to the lower lane.
+    const double below = std::floor(y / kLaneWidth);
+    int lane = static_cast<int>(Clip(below, 0.0, lanes_count - 1.0));
+    if (lane + 1 < lanes_count && std::fabs(Lateral(y, lane + 1)) < std::fabs(Lateral(y, lane))) {
+      ++lane;
+    }
+    return lane;
+  }
   int best_lane = 0;
   double best = 0.0;
   for (int lane = 0; lane < lanes_count; ++lane) {
@@ -42,6 +51,8 @@ int SpeedToIndex(double speed, const std::vector<double>& target_speeds) {
 
 double SteeringControl(const Vehicle& vehicle, int target_lane) {
   const double lateral = Road::Lateral(vehicle.y, target_lane);
+  // On the lane centre and aligned with it, every term below is (signed) zero.
+  if (lateral == 0.0 && vehicle.heading == 0.0) return 0.0;
   const double lateral_speed_command = -kKpLateral * lateral;
   const double heading_command =
       Asin(Clip(lateral_speed_command / NotZero(vehicle.speed), -1.0, 1.0));

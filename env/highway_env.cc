@@ -138,7 +138,7 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
     if (v.kind == VehicleKind::kIdm) v.timer += dt;
     KinematicStep(v, dt, road_);
   }
-  HandleCollisions(vehicles, dt);
+  HandleCollisions(vehicles, dt, collisions_);
   ++state_.sim_steps;
 }
 

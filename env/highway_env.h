@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include "env/collision.h"
 #include "env/config.h"
 #include "env/dynamics.h"
 #include "env/neighbours.h"
@@ -32,6 +33,7 @@ class HighwayEnv : public Env {
   ResetResult Reset(std::optional<std::uint64_t> seed) override;
   StepResult Step(int action) override;
   EnvSpec Spec() const override;
+  std::unique_ptr<Env> Clone() const override { return std::make_unique<HighwayEnv>(*this); }
 
   const HighwayConfig& config() const { return config_; }
   const EnvState& state() const { return state_; }
@@ -63,7 +65,8 @@ class HighwayEnv : public Env {
   Road road_;
   EgoParams ego_params_;
   EnvState state_;
-  LaneIndex lane_index_;  // per-frame scratch of the neighbour search
+  LaneIndex lane_index_;        // per-frame scratch of the neighbour search
+  CollisionScratch collisions_;  // per-frame scratch of the collision pass
 };
 
 }  // namespace fullcycle::env

@@ -18,8 +18,8 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
 }
 
 // MOBIL: is a change of vehicles[self] to `lane` safe and advantageous enough?
-bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, const Road& road,
-           const LaneIndex& lanes) {
+bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free_acceleration,
+           const Road& road, const LaneIndex& lanes) {
   const Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   const Neighbours target = lanes.Find(vehicles, self, lane);
   // Safety: the new follower must not brake harder than allowed. (The politeness terms are
@@ -28,16 +28,15 @@ bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, const Road&
       IdmAcceleration(At(vehicles, target.rear), &me, me.delta, road.speed_limit);
   if (new_following_pred_a < -kLaneChangeMaxBrakingImposed) return false;
   const Neighbours own = lanes.Find(vehicles, self, me.lane);
-  const double self_pred_a =
-      IdmAcceleration(&me, At(vehicles, target.front), me.delta, road.speed_limit);
-  const double self_a = IdmAcceleration(&me, At(vehicles, own.front), me.delta, road.speed_limit);
+  const double self_pred_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front));
+  const double self_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   return !(self_pred_a - self_a < kLaneChangeMinAccGain);
 }
 
 // IDMVehicle.change_lane_policy: abort a change that cuts in before a vehicle targeting the
 // same lane, or every LANE_CHANGE_DELAY decide a new one with MOBIL (left first, then right).
-void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, const Road& road,
-                      const LaneIndex& lanes) {
+void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acceleration,
+                      const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.lane != me.target_lane) {
     for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
@@ -62,23 +61,30 @@ void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, const Road& road
     if (lane < 0 || lane >= road.lanes_count) continue;
     if (!Road::IsReachableFrom(me.x, me.y, lane)) continue;
     if (std::fabs(me.speed) < 1) continue;
-    if (Mobil(vehicles, self, lane, road, lanes)) me.target_lane = lane;
+    if (Mobil(vehicles, self, lane, free_acceleration, road, lanes)) me.target_lane = lane;
   }
 }
 
 }  // namespace
 
-double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit) {
-  if (ego == nullptr) return 0.0;
-  const double target_speed = Clip(ego->target_speed, 0.0, speed_limit);
-  double acceleration =
-      kIdmComfortAccMax *
-      (1 - std::pow(PyMax(ego->speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit) {
+  const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
+  return kIdmComfortAccMax *
+         (1 - std::pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+}
+
+double IdmAccelerationFrom(double free_acceleration, const Vehicle& ego, const Vehicle* front) {
+  double acceleration = free_acceleration;
   if (front != nullptr) {
-    const double d = front->x - ego->x;
-    acceleration -= kIdmComfortAccMax * std::pow(DesiredGap(*ego, *front) / NotZero(d), 2.0);
+    const double d = front->x - ego.x;
+    acceleration -= kIdmComfortAccMax * Pow2(DesiredGap(ego, *front) / NotZero(d));
   }
   return acceleration;
+}
+
+double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit) {
+  if (ego == nullptr) return 0.0;
+  return IdmAccelerationFrom(IdmFreeAcceleration(*ego, delta, speed_limit), *ego, front);
 }
 
 double DesiredGap(const Vehicle& ego, const Vehicle& front) {
@@ -89,16 +95,17 @@ double DesiredGap(const Vehicle& ego, const Vehicle& front) {
 void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.crashed) return;
-  ChangeLanePolicy(vehicles, self, road, lanes);
+  // Every acceleration of this vehicle in this decision shares one free-road term.
+  const double free_acceleration = IdmFreeAcceleration(me, me.delta, road.speed_limit);
+  ChangeLanePolicy(vehicles, self, free_acceleration, road, lanes);
   me.steering =
       Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
   const Neighbours own = lanes.Find(vehicles, self, me.lane);
-  double acceleration =
-      IdmAcceleration(&me, At(vehicles, own.front), me.delta, road.speed_limit);
+  double acceleration = IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   if (me.lane != me.target_lane) {
     const Neighbours target = lanes.Find(vehicles, self, me.target_lane);
-    acceleration = PyMin(acceleration, IdmAcceleration(&me, At(vehicles, target.front), me.delta,
-                                                       road.speed_limit));
+    acceleration =
+        PyMin(acceleration, IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front)));
   }
   me.acceleration = Clip(acceleration, -kIdmAccMax, kIdmAccMax);
 }

@@ -2,7 +2,9 @@
 // and trigonometry that skips the libm call where the result is exact (argument +-0).
 #pragma once
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace fullcycle::env {
@@ -54,6 +56,28 @@ inline double Cos(double x) { return x == 0.0 ? 1.0 : std::cos(x); }
 inline double Tan(double x) { return x == 0.0 ? x : std::tan(x); }
 inline double Atan(double x) { return x == 0.0 ? x : std::atan(x); }
 inline double Asin(double x) { return x == 0.0 ? x : std::asin(x); }
+
+// glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
+// square; glibc's pow is within 0.54 ULP of the exact value (its e_pow.c error bound), so where
+// the exact square lies within 0.4 ULP of x * x (and x * x is no power of two, where the ULP
+// changes), every other double is over 0.6 ULP away and pow cannot return anything but x * x. Elsewhere, pow itself is called. The
+// exact rounding error comes from Dekker's product, so no FMA instruction is needed.
+inline double Pow2(double x) {
+  const double p = x * x;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
+  const int exponent = static_cast<int>((bits >> 52) & 0x7ff);
+  constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
+  // Normal results well inside the range (so the split cannot overflow), not a power of two.
+  if (exponent < 200 || exponent > 1800 || (bits & kMantissa) == 0) return std::pow(x, 2.0);
+  constexpr double kSplit = 134217729.0;  // 2^27 + 1
+  const double c = kSplit * x;
+  const double hi = c - (c - x);
+  const double lo = x - hi;
+  const double error = ((hi * hi - p) + 2.0 * hi * lo) + lo * lo;  // x^2 - p, exactly
+  const double ulp = std::bit_cast<double>(static_cast<std::uint64_t>(exponent - 52) << 52);
+  if (5.0 * std::fabs(error) <= 2.0 * ulp) return p;
+  return std::pow(x, 2.0);
+}
 
 // sqrt(dx*dx + dy*dy): what np.linalg.norm gives for a 2-vector.
 inline double Norm2(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }

@@ -1,21 +1,28 @@
 // Lane-bucketed neighbour search equivalent to highway-env's linear scan over road.vehicles.
 #include "env/neighbours.h"
 
+#include <cmath>
+
 #include "env/road.h"
 
 namespace fullcycle::env {
 
 void LaneIndex::Build(const std::vector<Vehicle>& vehicles, int lanes_count) {
-  lanes_.resize(static_cast<std::size_t>(lanes_count));
-  for (auto& lane : lanes_) lane.clear();
+  const int n = static_cast<int>(vehicles.size());
+  capacity_ = n;
+  counts_.assign(static_cast<std::size_t>(lanes_count), 0);
+  members_.resize(static_cast<std::size_t>(lanes_count) * static_cast<std::size_t>(n));
   constexpr double kMargin = 1.0;  // [m] on_lane margin of neighbour_vehicles
-  for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
+  for (int i = 0; i < n; ++i) {
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
-    // Only lanes whose centre is within 3 m can hold the vehicle.
-    const int low = static_cast<int>((v.y - (kLaneWidth / 2 + kMargin)) / kLaneWidth) - 1;
-    const int high = static_cast<int>((v.y + (kLaneWidth / 2 + kMargin)) / kLaneWidth) + 1;
-    for (int lane = low < 0 ? 0 : low; lane <= high && lane < lanes_count; ++lane) {
-      if (Road::OnLane(v.x, v.y, lane, kMargin)) lanes_[static_cast<std::size_t>(lane)].push_back(i);
+    // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m.
+    const int below = static_cast<int>(std::floor(v.y / kLaneWidth));
+    for (int lane = below < 0 ? 0 : below; lane <= below + 1 && lane < lanes_count; ++lane) {
+      if (Road::OnLane(v.x, v.y, lane, kMargin)) {
+        int& count = counts_[static_cast<std::size_t>(lane)];
+        members_[static_cast<std::size_t>(lane * n + count)] = i;
+        ++count;
+      }
     }
   }
 }
@@ -25,7 +32,10 @@ Neighbours LaneIndex::Find(const std::vector<Vehicle>& vehicles, int self, int l
   Neighbours result;
   double s_front = 0.0;
   double s_rear = 0.0;
-  for (int i : lanes_[static_cast<std::size_t>(lane)]) {
+  const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
+  const int count = counts_[static_cast<std::size_t>(lane)];
+  for (int k = 0; k < count; ++k) {
+    const int i = members[k];
     if (i == self) continue;
     const double s_v = vehicles[static_cast<std::size_t>(i)].x;
     if (s <= s_v && (result.front == kNoVehicle || s_v <= s_front)) {

@@ -25,7 +25,9 @@ class LaneIndex {
   Neighbours Find(const std::vector<Vehicle>& vehicles, int self, int lane) const;
 
  private:
-  std::vector<std::vector<int>> lanes_;
+  int capacity_ = 0;              // vehicles per lane row of members_
+  std::vector<int> counts_;       // vehicles on each lane
+  std::vector<int> members_;      // lane-major rows of vehicle indices, in road order
 };
 
 }  // namespace fullcycle::env

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,8 @@ class Env {
   // Advances one policy step. Throws std::out_of_range for an action outside 0..4.
   virtual StepResult Step(int action) = 0;
   virtual EnvSpec Spec() const = 0;
+  // An independent copy with the same configuration and state (random stream included).
+  virtual std::unique_ptr<Env> Clone() const = 0;
 };
 
 }  // namespace fullcycle::env

@@ -1,0 +1,60 @@
+// highway-env / NumPy scalar semantics and the exactness of the libm shortcuts.
+#include "env/math_util.h"
+
+#include <catch2/catch.hpp>
+
+#include "env/numpy_rng.h"
+
+namespace fullcycle::env {
+namespace {
+
+TEST_CASE("Pow2 equals glibc pow(x, 2.0) bit for bit", "[math]") {
+  // This file is compiled with -fno-builtin-pow, so std::pow below is glibc's.
+  NumpyRng rng(42);
+  int mismatches = 0;
+  int pow_differs_from_square = 0;
+  for (int i = 0; i < 2000000; ++i) {
+    const double magnitude = std::ldexp(1.0, static_cast<int>(rng.Integers(80)) - 40);
+    const double x = (rng.NextDouble() * 2 - 1) * magnitude;
+    const double expected = std::pow(x, 2.0);
+    if (Pow2(x) != expected) ++mismatches;
+    if (x * x != expected) ++pow_differs_from_square;
+  }
+  CHECK(mismatches == 0);
+  // The shortcut matters: plain x * x would be wrong somewhere in this sample.
+  CHECK(pow_differs_from_square > 0);
+  CHECK(Pow2(0.0) == 0.0);
+  CHECK(Pow2(-3.0) == 9.0);
+  CHECK(Pow2(1e200) == std::pow(1e200, 2.0));
+}
+
+TEST_CASE("wrap_to_pi uses a floor modulo", "[math]") {
+  CHECK(WrapToPi(0.0) == 0.0);
+  CHECK(WrapToPi(-0.5) == -0.5);
+  CHECK(WrapToPi(kPi) == -kPi);
+  CHECK(WrapToPi(3 * kPi / 2) == Approx(-kPi / 2));
+  CHECK(PyMod(-1.0, 3.0) == 2.0);
+  CHECK(std::signbit(PyMod(-3.0, 3.0)) == false);
+}
+
+TEST_CASE("not_zero, clip, lmap and Python min/max", "[math]") {
+  CHECK(NotZero(0.005) == 0.01);
+  CHECK(NotZero(-0.005) == -0.01);
+  CHECK(NotZero(0.0) == 0.01);
+  CHECK(NotZero(2.0) == 2.0);
+  CHECK(Clip(-0.0, -1.0, 1.0) == 0.0);
+  CHECK(std::signbit(Clip(-0.0, -1.0, 1.0)));
+  CHECK(Clip(5.0, -1.0, 1.0) == 1.0);
+  CHECK(Lmap(26.0, 20.0, 32.0, 0.0, 1.0) == 0.5);
+  CHECK(std::signbit(PyMax(-0.0, 0.0)));  // the first argument wins ties
+}
+
+TEST_CASE("libm shortcuts keep the sign of zero", "[math]") {
+  CHECK(std::signbit(Sin(-0.0)));
+  CHECK(std::signbit(Atan(-0.0)));
+  CHECK(Cos(-0.0) == 1.0);
+  CHECK(Sin(0.3) == std::sin(0.3));
+}
+
+}  // namespace
+}  // namespace fullcycle::env
