@@ -20,21 +20,24 @@ int Road::ClosestLane(double x, double y, double heading) const {
   const double beyond_end = PyMax(x - kLaneLength, 0.0);
   const double before_start = PyMax(0.0 - x, 0.0);
   const double angle = std::fabs(WrapToPi(heading - 0.0));
-  if (beyond_end == 0.0 && before_start == 0.0 && angle == 0.0) {
-    // Then the distance is |r| exactly: the nearest centre, a tie going to the lower lane.
+  auto distance = [&](int lane) {
+    return std::fabs(Lateral(y, lane)) + beyond_end + before_start + angle;
+  };
+  constexpr int kMaxLanesForShortcut = 100;
+  if (beyond_end + before_start + angle < 1.0 && lanes_count <= kMaxLanesForShortcut) {
+    // The distances are then |r| plus less than 1 m with rounding errors far below a metre,
+    // so only the lanes whose centres bracket y can be the minimum.
     const double below = std::floor(y / kLaneWidth);
-    int lane = static_cast<int>(Clip(below, 0.0, lanes_count - 1.0));
-    if (lane + 1 < lanes_count && std::fabs(Lateral(y, lane + 1)) < std::fabs(Lateral(y, lane))) {
-      ++lane;
-    }
-    return lane;
+    const int first = static_cast<int>(Clip(below, 0.0, lanes_count - 1.0));
+    const int second = static_cast<int>(Clip(below + 1.0, 0.0, lanes_count - 1.0));
+    return second != first && distance(second) < distance(first) ? second : first;
   }
   int best_lane = 0;
   double best = 0.0;
   for (int lane = 0; lane < lanes_count; ++lane) {
-    const double distance = std::fabs(Lateral(y, lane)) + beyond_end + before_start + angle;
-    if (lane == 0 || distance < best) {
-      best = distance;
+    const double d = distance(lane);
+    if (lane == 0 || d < best) {
+      best = d;
       best_lane = lane;
     }
   }

@@ -19,7 +19,7 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
 
 // MOBIL: is a change of vehicles[self] to `lane` safe and advantageous enough?
 bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free_acceleration,
-           const Road& road, const LaneIndex& lanes) {
+           const Neighbours& own, const Road& road, const LaneIndex& lanes) {
   const Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   const Neighbours target = lanes.Find(vehicles, self, lane);
   // Safety: the new follower must not brake harder than allowed. (The politeness terms are
@@ -27,7 +27,6 @@ bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free
   const double new_following_pred_a =
       IdmAcceleration(At(vehicles, target.rear), &me, me.delta, road.speed_limit);
   if (new_following_pred_a < -kLaneChangeMaxBrakingImposed) return false;
-  const Neighbours own = lanes.Find(vehicles, self, me.lane);
   const double self_pred_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front));
   const double self_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   return !(self_pred_a - self_a < kLaneChangeMinAccGain);
@@ -36,7 +35,7 @@ bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free
 // IDMVehicle.change_lane_policy: abort a change that cuts in before a vehicle targeting the
 // same lane, or every LANE_CHANGE_DELAY decide a new one with MOBIL (left first, then right).
 void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acceleration,
-                      const Road& road, const LaneIndex& lanes) {
+                      const Neighbours& own, const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.lane != me.target_lane) {
     for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
@@ -61,7 +60,7 @@ void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acce
     if (lane < 0 || lane >= road.lanes_count) continue;
     if (!Road::IsReachableFrom(me.x, me.y, lane)) continue;
     if (std::fabs(me.speed) < 1) continue;
-    if (Mobil(vehicles, self, lane, free_acceleration, road, lanes)) me.target_lane = lane;
+    if (Mobil(vehicles, self, lane, free_acceleration, own, road, lanes)) me.target_lane = lane;
   }
 }
 
@@ -95,12 +94,13 @@ double DesiredGap(const Vehicle& ego, const Vehicle& front) {
 void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.crashed) return;
-  // Every acceleration of this vehicle in this decision shares one free-road term.
+  // Every acceleration of this vehicle in this decision shares one free-road term
+  // and the neighbours on its own lane.
   const double free_acceleration = IdmFreeAcceleration(me, me.delta, road.speed_limit);
-  ChangeLanePolicy(vehicles, self, free_acceleration, road, lanes);
+  const Neighbours own = lanes.Find(vehicles, self, me.lane);
+  ChangeLanePolicy(vehicles, self, free_acceleration, own, road, lanes);
   me.steering =
       Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
-  const Neighbours own = lanes.Find(vehicles, self, me.lane);
   double acceleration = IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   if (me.lane != me.target_lane) {
     const Neighbours target = lanes.Find(vehicles, self, me.target_lane);

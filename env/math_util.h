@@ -44,18 +44,25 @@ inline double PyMod(double a, double b) {
   return m;
 }
 
-// utils.wrap_to_pi: ((x + pi) mod 2 pi) - pi.
+// utils.wrap_to_pi: ((x + pi) mod 2 pi) - pi. When 0 < x + pi < 2 pi the modulo returns its
+// argument exactly, so only other values need fmod.
 inline double WrapToPi(double x) {
-  if (x == 0.0) return 0.0;  // ((0 + pi) mod 2 pi) - pi is exactly +0
-  return PyMod(x + kPi, 2.0 * kPi) - kPi;
+  const double shifted = x + kPi;
+  if (shifted > 0.0 && shifted < 2.0 * kPi) return shifted - kPi;
+  return PyMod(shifted, 2.0 * kPi) - kPi;
 }
 
-// libm functions with their exact value at +-0 returned without the call.
-inline double Sin(double x) { return x == 0.0 ? x : std::sin(x); }
-inline double Cos(double x) { return x == 0.0 ? 1.0 : std::cos(x); }
-inline double Tan(double x) { return x == 0.0 ? x : std::tan(x); }
-inline double Atan(double x) { return x == 0.0 ? x : std::atan(x); }
-inline double Asin(double x) { return x == 0.0 ? x : std::asin(x); }
+// Below this magnitude glibc's sin, tan, atan and asin return their argument and cos returns 1
+// (the correctly rounded values; glibc takes the same shortcut, and math_util_test checks it).
+inline constexpr double kTinyAngle = 0x1p-30;
+
+// libm functions with their exact value for tiny arguments (signed zero included) returned
+// without the call. Headings decay towards zero after lane changes, so these are common.
+inline double Sin(double x) { return std::fabs(x) < kTinyAngle ? x : std::sin(x); }
+inline double Cos(double x) { return std::fabs(x) < kTinyAngle ? 1.0 : std::cos(x); }
+inline double Tan(double x) { return std::fabs(x) < kTinyAngle ? x : std::tan(x); }
+inline double Atan(double x) { return std::fabs(x) < kTinyAngle ? x : std::atan(x); }
+inline double Asin(double x) { return std::fabs(x) < kTinyAngle ? x : std::asin(x); }
 
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
 // square; glibc's pow is within 0.54 ULP of the exact value (its e_pow.c error bound), so where

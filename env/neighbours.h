@@ -17,7 +17,7 @@ struct Neighbours {
 
 class LaneIndex {
  public:
-  // Buckets every vehicle into each lane it is on with margin 1 (|r| <= 3 m), in road order.
+  // Buckets every vehicle into each lane it is on with margin 1 (|r| <= 3 m), sorted by x.
   void Build(const std::vector<Vehicle>& vehicles, int lanes_count);
 
   // The neighbours of vehicles[self] on `lane`: front = smallest s_v >= s (a later vehicle wins
@@ -25,9 +25,10 @@ class LaneIndex {
   Neighbours Find(const std::vector<Vehicle>& vehicles, int self, int lane) const;
 
  private:
+  std::vector<int> order_;        // all vehicles sorted by (x, road index)
   int capacity_ = 0;              // vehicles per lane row of members_
   std::vector<int> counts_;       // vehicles on each lane
-  std::vector<int> members_;      // lane-major rows of vehicle indices, in road order
+  std::vector<int> members_;      // lane-major rows of vehicle indices, sorted by (x, index)
 };
 
 }  // namespace fullcycle::env

@@ -49,6 +49,40 @@ TEST_CASE("not_zero, clip, lmap and Python min/max", "[math]") {
   CHECK(std::signbit(PyMax(-0.0, 0.0)));  // the first argument wins ties
 }
 
+TEST_CASE("glibc returns the argument (cos: 1) below the tiny-angle threshold", "[math]") {
+  // The shortcuts in math_util.h rely on this; checked on random magnitudes and near the bound.
+  NumpyRng rng(9);
+  int mismatches = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const int exponent = -1074 + static_cast<int>(rng.Integers(1074 - 30));
+    double x = std::ldexp(1.0 + rng.NextDouble(), exponent);
+    if (rng.Integers(2) == 1) x = -x;
+    if (!(std::fabs(x) < kTinyAngle)) continue;
+    if (std::sin(x) != x || std::tan(x) != x || std::atan(x) != x || std::asin(x) != x ||
+        std::cos(x) != 1.0) {
+      ++mismatches;
+    }
+    CHECK(Sin(x) == std::sin(x));
+  }
+  double x = std::nextafter(kTinyAngle, 0.0);
+  for (int i = 0; i < 1000; ++i, x = std::nextafter(x, 0.0)) {
+    if (std::sin(x) != x || std::tan(x) != x || std::atan(x) != x || std::asin(x) != x ||
+        std::cos(x) != 1.0) {
+      ++mismatches;
+    }
+  }
+  CHECK(mismatches == 0);
+}
+
+TEST_CASE("wrap_to_pi's shortcut equals the modulo form", "[math]") {
+  NumpyRng rng(10);
+  for (int i = 0; i < 100000; ++i) {
+    const double x = (rng.NextDouble() * 2 - 1) * 10.0;
+    const double shifted = x + kPi;
+    CHECK(WrapToPi(x) == PyMod(shifted, 2.0 * kPi) - kPi);
+  }
+}
+
 TEST_CASE("libm shortcuts keep the sign of zero", "[math]") {
   CHECK(std::signbit(Sin(-0.0)));
   CHECK(std::signbit(Atan(-0.0)));
