@@ -104,15 +104,17 @@ SatResult PolygonsIntersecting(const Rectangle& a, const Rectangle& b, Point dis
   return result;
 }
 
-}  // namespace
+// The checks of handle_collisions before the polygon test. They read no field the collision
+// pass writes, so their outcome does not depend on the order pairs are handled in.
+bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
+  if (!(a.check_collisions || b.check_collisions)) return false;
+  if (!(a.collidable && b.collidable)) return false;
+  // Centre distance against half the diagonals plus A's travel.
+  return !(Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt);
+}
 
-void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
-  if (!(a.check_collisions || b.check_collisions)) return;
-  if (!(a.collidable && b.collidable)) return;
-  // Broad phase: centre distance against half the diagonals plus A's travel.
-  if (Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt) {
-    return;
-  }
+// The rest of handle_collisions for a pair that passed the broad phase: impacts and crashes.
+void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
   const Point disp_a = {a.vx() * dt, a.vy() * dt};
   const Point disp_b = {b.vx() * dt, b.vy() * dt};
   const SatResult sat =
@@ -127,44 +129,45 @@ void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
   if (sat.intersecting) a.crashed = b.crashed = true;
 }
 
-void HandleCollisions(std::vector<Vehicle>& vehicles, double dt, CollisionScratch& scratch) {
+}  // namespace
+
+void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
+  if (BroadPhase(a, b, dt)) NarrowPhase(a, b, dt);
+}
+
+void HandleCollisions(std::vector<Vehicle>& vehicles, const std::vector<int>& x_order, double dt,
+                      CollisionScratch& scratch) {
   const int n = static_cast<int>(vehicles.size());
   double max_speed = 0.0;
-  for (const Vehicle& v : vehicles) max_speed = std::fmax(max_speed, std::fabs(v.speed));
+  for (const Vehicle& v : vehicles) {
+    const double speed = std::fabs(v.speed);
+    if (speed > max_speed) max_speed = speed;
+  }
   // No pair farther apart in x than this can pass the broad phase (with a safety margin for
   // the rounding of the norm).
   const double reach = (kVehicleDiagonal + max_speed * std::fabs(dt)) * (1 + 1e-9) + 1e-9;
 
-  // Sweep along x (insertion sort: the order barely changes between frames), collect the
-  // close pairs, then handle them in highway-env's (i, j) road order.
-  std::vector<int>& order = scratch.order;
-  if (static_cast<int>(order.size()) != n) {
-    order.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
-  }
+  // Sweep along x collecting the pairs that pass the broad phase, then handle them in
+  // highway-env's (i, j) road order.
   auto x_of = [&](int i) { return vehicles[static_cast<std::size_t>(i)].x; };
-  for (int k = 1; k < n; ++k) {
-    const int moving = order[static_cast<std::size_t>(k)];
-    int m = k;
-    while (m > 0 && x_of(order[static_cast<std::size_t>(m - 1)]) > x_of(moving)) {
-      order[static_cast<std::size_t>(m)] = order[static_cast<std::size_t>(m - 1)];
-      --m;
-    }
-    order[static_cast<std::size_t>(m)] = moving;
-  }
   std::vector<std::pair<int, int>>& pairs = scratch.pairs;
   pairs.clear();
   for (int k = 0; k < n; ++k) {
-    const int i = order[static_cast<std::size_t>(k)];
-    for (int m = k + 1; m < n && x_of(order[static_cast<std::size_t>(m)]) - x_of(i) <= reach; ++m) {
-      const int j = order[static_cast<std::size_t>(m)];
-      pairs.emplace_back(i < j ? i : j, i < j ? j : i);
+    const int i = x_order[static_cast<std::size_t>(k)];
+    for (int m = k + 1; m < n && x_of(x_order[static_cast<std::size_t>(m)]) - x_of(i) <= reach;
+         ++m) {
+      const int j = x_order[static_cast<std::size_t>(m)];
+      const int first = i < j ? i : j;
+      const int second = i < j ? j : i;
+      if (BroadPhase(vehicles[static_cast<std::size_t>(first)],
+                     vehicles[static_cast<std::size_t>(second)], dt)) {
+        pairs.emplace_back(first, second);
+      }
     }
   }
   std::sort(pairs.begin(), pairs.end());
   for (const auto& [i, j] : pairs) {
-    HandleCollision(vehicles[static_cast<std::size_t>(i)], vehicles[static_cast<std::size_t>(j)],
-                    dt);
+    NarrowPhase(vehicles[static_cast<std::size_t>(i)], vehicles[static_cast<std::size_t>(j)], dt);
   }
 }
 

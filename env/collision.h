@@ -14,12 +14,13 @@ void HandleCollision(Vehicle& a, Vehicle& b, double dt);
 
 // Reusable buffers of the collision pass (no allocation per frame once warm).
 struct CollisionScratch {
-  std::vector<int> order;                  // vehicle indices sorted by x
   std::vector<std::pair<int, int>> pairs;  // candidate pairs of the current frame
 };
 
-// Road.step's collision pass over all pairs i < j in road order, pruned to the pairs whose
-// longitudinal gap can pass the broad phase (the result is the same as testing every pair).
-void HandleCollisions(std::vector<Vehicle>& vehicles, double dt, CollisionScratch& scratch);
+// Road.step's collision pass over all pairs i < j in road order, pruned to the pairs that pass
+// the broad phase (the result is the same as testing every pair). `x_order` is the vehicle order
+// of SortByX (env/neighbours.h) for the current positions.
+void HandleCollisions(std::vector<Vehicle>& vehicles, const std::vector<int>& x_order, double dt,
+                      CollisionScratch& scratch);
 
 }  // namespace fullcycle::env

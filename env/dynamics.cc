@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bicycle model
 
+// Whether x lies where ClosestLane's longitudinal terms max(x - L, 0) and max(-x, 0) are both +0.
+bool WithinLaneSpan(double x) { return 0.0 <= x && x <= kLaneLength; }
+
 }  // namespace
 
 int Road::ClosestLane(double x, double y, double heading) const {
@@ -27,9 +30,7 @@ int Road::ClosestLane(double x, double y, double heading) const {
   if (beyond_end + before_start + angle < 1.0 && lanes_count <= kMaxLanesForShortcut) {
     // The distances are then |r| plus less than 1 m with rounding errors far below a metre,
     // so only the lanes whose centres bracket y can be the minimum.
-    const double below = std::floor(y / kLaneWidth);
-    const int first = static_cast<int>(Clip(below, 0.0, lanes_count - 1.0));
-    const int second = static_cast<int>(Clip(below + 1.0, 0.0, lanes_count - 1.0));
+    const auto [first, second] = BracketingLanes(y, lanes_count);
     return second != first && distance(second) < distance(first) ? second : first;
   }
   int best_lane = 0;
@@ -93,7 +94,7 @@ void EgoControl(Vehicle& ego, const EgoParams& params) {
   ego.acceleration = acceleration;
 }
 
-void KinematicStep(Vehicle& vehicle, double dt, const Road& road) {
+void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
   if (vehicle.kind == VehicleKind::kStatic) return;  // obstacles never move
   // clip_actions
   if (vehicle.crashed) {
@@ -106,6 +107,8 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road) {
     vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinSpeed - vehicle.speed));
   }
 
+  const double x_before = vehicle.x;
+  const double y_before = vehicle.y;
   const double beta = Atan(0.5 * Tan(vehicle.steering));
   const double course = vehicle.heading + beta;
   vehicle.x += (vehicle.speed * Cos(course)) * dt;
@@ -123,7 +126,13 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road) {
     vehicle.sin_h = Sin(vehicle.heading);
   }
   vehicle.speed += vehicle.acceleration * dt;
-  vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+  // With y and the heading unchanged and x within the lane span before and after, every lane
+  // distance is the same as before the step, so is their argmin.
+  const bool same_distances = vehicle.y == y_before && vehicle.heading == heading_before &&
+                              WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
+  if (!(lane_is_current && same_distances)) {
+    vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+  }
 }
 
 }  // namespace fullcycle::env

@@ -37,6 +37,8 @@ void ApplyMetaAction(Vehicle& ego, int action, const Road& road, const EgoParams
 void EgoControl(Vehicle& ego, const EgoParams& params);
 
 // Vehicle.step(dt): action clipping, bicycle kinematics, pending impact, lane update.
-void KinematicStep(Vehicle& vehicle, double dt, const Road& road);
+// `lane_is_current`: vehicle.lane is the closest lane of the position before the step (then the
+// lane search is skipped where its result cannot change).
+void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current);
 
 }  // namespace fullcycle::env

@@ -113,6 +113,8 @@ ResetResult HighwayEnv::Reset(std::optional<std::uint64_t> seed) {
   state_.sim_steps = 0;
   state_.episode_started = true;
   SpawnVehicles();
+  lanes_current_ = true;
+  x_order_current_ = false;
   ResetResult result;
   result.obs = Observe();
   result.info = MakeInfo(-1);
@@ -123,7 +125,8 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   std::vector<Vehicle>& vehicles = state_.vehicles;
   if (first_frame) ApplyMetaAction(vehicles.front(), action, road_, ego_params_);
   // Road.act: every vehicle decides in road order; positions do not change meanwhile.
-  lane_index_.Build(vehicles, road_.lanes_count);
+  if (!x_order_current_) SortByX(vehicles, x_order_);
+  lane_index_.Build(vehicles, x_order_, road_.lanes_count);
   for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
     Vehicle& v = vehicles[static_cast<std::size_t>(i)];
     switch (v.kind) {
@@ -136,9 +139,12 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   const double dt = 1.0 / config_.simulation_frequency;
   for (Vehicle& v : vehicles) {
     if (v.kind == VehicleKind::kIdm) v.timer += dt;
-    KinematicStep(v, dt, road_);
+    KinematicStep(v, dt, road_, lanes_current_);
   }
-  HandleCollisions(vehicles, dt, collisions_);
+  lanes_current_ = true;
+  SortByX(vehicles, x_order_);
+  x_order_current_ = true;
+  HandleCollisions(vehicles, x_order_, dt, collisions_);
   ++state_.sim_steps;
 }
 
@@ -202,6 +208,8 @@ Info HighwayEnv::MakeInfo(int action) const {
   info.crashed = ego.crashed;
   info.action = action;
   info.rewards = ComputeRewardTerms();
+  info.target_lane = ego.target_lane;
+  info.lanes_count = road_.lanes_count;
   return info;
 }
 
@@ -213,6 +221,7 @@ void HighwayEnv::AddStaticVehicle(double x, int lane) {
   v.y = Road::LaneCenter(lane);
   v.lane = v.target_lane = lane;
   state_.vehicles.push_back(v);
+  x_order_current_ = false;
 }
 
 void HighwayEnv::RemoveVehicle(std::size_t index) {
@@ -220,6 +229,7 @@ void HighwayEnv::RemoveVehicle(std::size_t index) {
     throw std::out_of_range("RemoveVehicle: bad index");
   }
   state_.vehicles.erase(state_.vehicles.begin() + static_cast<std::ptrdiff_t>(index));
+  x_order_current_ = false;
 }
 
 }  // namespace fullcycle::env

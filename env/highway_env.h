@@ -38,7 +38,11 @@ class HighwayEnv : public Env {
   const HighwayConfig& config() const { return config_; }
   const EnvState& state() const { return state_; }
   // Restores a state saved from this env (same config).
-  void set_state(const EnvState& state) { state_ = state; }
+  void set_state(const EnvState& state) {
+    state_ = state;
+    lanes_current_ = false;
+    x_order_current_ = false;
+  }
 
   const Vehicle& ego() const { return state_.vehicles.front(); }
   // Whether a vehicle is on the road (on its closest lane, no margin).
@@ -65,6 +69,13 @@ class HighwayEnv : public Env {
   Road road_;
   EgoParams ego_params_;
   EnvState state_;
+  // Every moving vehicle's lane is the closest lane of its position: true after Reset and every
+  // frame, false after set_state (which may bring any state).
+  bool lanes_current_ = false;
+  std::vector<int> x_order_;    // vehicle indices sorted by (x, index), see SortByX
+  // x_order_ is sorted for the current vehicles and positions: true from the collision pass
+  // (nothing moves after it) until a reset, set_state or a change of the vehicle list.
+  bool x_order_current_ = false;
   LaneIndex lane_index_;        // per-frame scratch of the neighbour search
   CollisionScratch collisions_;  // per-frame scratch of the collision pass
 };

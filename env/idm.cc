@@ -17,9 +17,10 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
   return index == kNoVehicle ? nullptr : &vehicles[static_cast<std::size_t>(index)];
 }
 
-// MOBIL: is a change of vehicles[self] to `lane` safe and advantageous enough?
+// MOBIL: is a change of vehicles[self] to `lane` safe and advantageous enough? `self_a` is its
+// IDM acceleration behind its current front vehicle.
 bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free_acceleration,
-           const Neighbours& own, const Road& road, const LaneIndex& lanes) {
+           double self_a, const Road& road, const LaneIndex& lanes) {
   const Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   const Neighbours target = lanes.Find(vehicles, self, lane);
   // Safety: the new follower must not brake harder than allowed. (The politeness terms are
@@ -28,14 +29,13 @@ bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free
       IdmAcceleration(At(vehicles, target.rear), &me, me.delta, road.speed_limit);
   if (new_following_pred_a < -kLaneChangeMaxBrakingImposed) return false;
   const double self_pred_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front));
-  const double self_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   return !(self_pred_a - self_a < kLaneChangeMinAccGain);
 }
 
 // IDMVehicle.change_lane_policy: abort a change that cuts in before a vehicle targeting the
 // same lane, or every LANE_CHANGE_DELAY decide a new one with MOBIL (left first, then right).
 void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acceleration,
-                      const Neighbours& own, const Road& road, const LaneIndex& lanes) {
+                      double self_a, const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.lane != me.target_lane) {
     for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
@@ -60,7 +60,9 @@ void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acce
     if (lane < 0 || lane >= road.lanes_count) continue;
     if (!Road::IsReachableFrom(me.x, me.y, lane)) continue;
     if (std::fabs(me.speed) < 1) continue;
-    if (Mobil(vehicles, self, lane, free_acceleration, own, road, lanes)) me.target_lane = lane;
+    if (Mobil(vehicles, self, lane, free_acceleration, self_a, road, lanes)) {
+      me.target_lane = lane;
+    }
   }
 }
 
@@ -69,7 +71,7 @@ void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acce
 double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit) {
   const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
   return kIdmComfortAccMax *
-         (1 - std::pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+         (1 - Pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
 }
 
 double IdmAccelerationFrom(double free_acceleration, const Vehicle& ego, const Vehicle* front) {
@@ -94,14 +96,16 @@ double DesiredGap(const Vehicle& ego, const Vehicle& front) {
 void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.crashed) return;
-  // Every acceleration of this vehicle in this decision shares one free-road term
-  // and the neighbours on its own lane.
+  // Every acceleration of this vehicle in this decision shares one free-road term, and the one
+  // behind its own front vehicle is needed twice (the lane change policy changes neither).
   const double free_acceleration = IdmFreeAcceleration(me, me.delta, road.speed_limit);
-  const Neighbours own = lanes.Find(vehicles, self, me.lane);
-  ChangeLanePolicy(vehicles, self, free_acceleration, own, road, lanes);
+  const Neighbours own = lanes.FindOnOwnLane(vehicles, self);
+  const double own_acceleration =
+      IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
+  ChangeLanePolicy(vehicles, self, free_acceleration, own_acceleration, road, lanes);
   me.steering =
       Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
-  double acceleration = IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
+  double acceleration = own_acceleration;
   if (me.lane != me.target_lane) {
     const Neighbours target = lanes.Find(vehicles, self, me.target_lane);
     acceleration =

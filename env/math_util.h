@@ -67,8 +67,9 @@ inline double Asin(double x) { return std::fabs(x) < kTinyAngle ? x : std::asin(
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
 // square; glibc's pow is within 0.54 ULP of the exact value (its e_pow.c error bound), so where
 // the exact square lies within 0.4 ULP of x * x (and x * x is no power of two, where the ULP
-// changes), every other double is over 0.6 ULP away and pow cannot return anything but x * x. Elsewhere, pow itself is called. The
-// exact rounding error comes from Dekker's product, so no FMA instruction is needed.
+// changes), every other double is over 0.6 ULP away and pow cannot return anything but x * x.
+// Elsewhere, pow itself is called. The exact rounding error comes from Dekker's product, so no
+// FMA instruction is needed.
 inline double Pow2(double x) {
   const double p = x * x;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
@@ -85,6 +86,11 @@ inline double Pow2(double x) {
   if (5.0 * std::fabs(error) <= 2.0 * ulp) return p;
   return std::pow(x, 2.0);
 }
+
+// std::pow(x, y), without the call for x == 1: C's Annex F (and glibc) defines pow(+1, y) as 1
+// for every y, NaN included. IDM's (v / v0)^delta hits it whenever a vehicle drives exactly at
+// its target speed (traffic starts there and keeps it while nothing is ahead).
+inline double Pow(double x, double y) { return x == 1.0 ? 1.0 : std::pow(x, y); }
 
 // sqrt(dx*dx + dy*dy): what np.linalg.norm gives for a 2-vector.
 inline double Norm2(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }

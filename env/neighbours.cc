@@ -1,18 +1,15 @@
 // Lane-bucketed neighbour search equivalent to highway-env's linear scan over road.vehicles.
 #include "env/neighbours.h"
 
-#include <cmath>
-
 #include "env/road.h"
 
 namespace fullcycle::env {
 
-void LaneIndex::Build(const std::vector<Vehicle>& vehicles, int lanes_count) {
+void SortByX(const std::vector<Vehicle>& vehicles, std::vector<int>& order) {
   const int n = static_cast<int>(vehicles.size());
-  // Road order sorted by (x, index): insertion sort, as the order barely changes per frame.
-  if (static_cast<int>(order_.size()) != n) {
-    order_.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) order_[static_cast<std::size_t>(i)] = i;
+  if (static_cast<int>(order.size()) != n) {
+    order.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
   }
   auto before = [&vehicles](int a, int b) {
     const double xa = vehicles[static_cast<std::size_t>(a)].x;
@@ -20,66 +17,113 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, int lanes_count) {
     return xa < xb || (xa == xb && a < b);
   };
   for (int k = 1; k < n; ++k) {
-    const int moving = order_[static_cast<std::size_t>(k)];
+    const int moving = order[static_cast<std::size_t>(k)];
     int m = k;
-    while (m > 0 && before(moving, order_[static_cast<std::size_t>(m - 1)])) {
-      order_[static_cast<std::size_t>(m)] = order_[static_cast<std::size_t>(m - 1)];
+    while (m > 0 && before(moving, order[static_cast<std::size_t>(m - 1)])) {
+      order[static_cast<std::size_t>(m)] = order[static_cast<std::size_t>(m - 1)];
       --m;
     }
-    order_[static_cast<std::size_t>(m)] = moving;
+    order[static_cast<std::size_t>(m)] = moving;
   }
+}
 
+void LaneIndex::Add(int vehicle, double x, int lane) {
+  int& count = counts_[static_cast<std::size_t>(lane)];
+  const std::size_t entry = static_cast<std::size_t>(lane * capacity_ + count);
+  // Rows fill in x order, so equal x's are adjacent.
+  if (count > 0 && member_x_[entry - 1] == x) has_ties_[static_cast<std::size_t>(lane)] = 1;
+  members_[entry] = vehicle;
+  member_x_[entry] = x;
+  ++count;
+}
+
+void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const std::vector<int>& x_order,
+                      int lanes_count) {
+  const int n = static_cast<int>(vehicles.size());
   capacity_ = n;
   counts_.assign(static_cast<std::size_t>(lanes_count), 0);
-  members_.resize(static_cast<std::size_t>(lanes_count) * static_cast<std::size_t>(n));
+  has_ties_.assign(static_cast<std::size_t>(lanes_count), 0);
+  const std::size_t entries = static_cast<std::size_t>(lanes_count) * static_cast<std::size_t>(n);
+  members_.resize(entries);
+  member_x_.resize(entries);
   constexpr double kMargin = 1.0;  // [m] on_lane margin of neighbour_vehicles
-  for (int i : order_) {
+  for (int i : x_order) {
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
-    // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m.
-    const int below = static_cast<int>(std::floor(v.y / kLaneWidth));
-    for (int lane = below < 0 ? 0 : below; lane <= below + 1 && lane < lanes_count; ++lane) {
-      if (Road::OnLane(v.x, v.y, lane, kMargin)) {
-        int& count = counts_[static_cast<std::size_t>(lane)];
-        members_[static_cast<std::size_t>(lane * n + count)] = i;
-        ++count;
-      }
+    // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
+    // clipped candidate lies over 4 m away and fails the test).
+    const LanePair lanes = Road::BracketingLanes(v.y, lanes_count);
+    if (Road::OnLane(v.x, v.y, lanes.first, kMargin)) Add(i, v.x, lanes.first);
+    if (lanes.second != lanes.first && Road::OnLane(v.x, v.y, lanes.second, kMargin)) {
+      Add(i, v.x, lanes.second);
+    }
+  }
+  ReadOwnLanes(vehicles);
+}
+
+void LaneIndex::ReadOwnLanes(const std::vector<Vehicle>& vehicles) {
+  own_lane_.assign(vehicles.size(), OwnLane{});
+  for (int lane = 0; lane < static_cast<int>(counts_.size()); ++lane) {
+    if (has_ties_[static_cast<std::size_t>(lane)]) continue;
+    const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
+    const int count = counts_[static_cast<std::size_t>(lane)];
+    // Distinct x's: a member's neighbours are the entries beside it (Find's fast case).
+    for (int p = 0; p < count; ++p) {
+      const int i = members[p];
+      if (vehicles[static_cast<std::size_t>(i)].lane != lane) continue;
+      OwnLane& own = own_lane_[static_cast<std::size_t>(i)];
+      own.known = true;
+      own.neighbours.front = p + 1 < count ? members[p + 1] : kNoVehicle;
+      own.neighbours.rear = p > 0 ? members[p - 1] : kNoVehicle;
     }
   }
 }
 
-Neighbours LaneIndex::Find(const std::vector<Vehicle>& vehicles, int self, int lane) const {
-  const double s = vehicles[static_cast<std::size_t>(self)].x;
-  const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
-  const int count = counts_[static_cast<std::size_t>(lane)];
-  auto x_at = [&](int k) { return vehicles[static_cast<std::size_t>(members[k])].x; };
-  // First member with x >= s (members are sorted by (x, road index)).
+int LaneIndex::LowerBound(double s, int lane) const {
+  const double* xs = member_x_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
   int low = 0;
-  int high = count;
+  int high = counts_[static_cast<std::size_t>(lane)];
   while (low < high) {
     const int mid = (low + high) / 2;
-    if (x_at(mid) < s) {
+    if (xs[mid] < s) {
       low = mid + 1;
     } else {
       high = mid;
     }
   }
+  return low;
+}
+
+Neighbours LaneIndex::Find(const std::vector<Vehicle>& vehicles, int self, int lane) const {
+  const double s = vehicles[static_cast<std::size_t>(self)].x;
+  const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
+  const double* xs = member_x_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
+  const int count = counts_[static_cast<std::size_t>(lane)];
+  // First member with x >= s (members are sorted by (x, road index)).
+  const int low = LowerBound(s, lane);
   Neighbours result;
+  if (!has_ties_[static_cast<std::size_t>(lane)]) {
+    // Distinct x's: the entries around `low`, stepping over the vehicle's own entry.
+    const int front = low < count && members[low] == self ? low + 1 : low;
+    if (front < count) result.front = members[front];
+    if (low > 0) result.rear = members[low - 1];
+    return result;
+  }
   // Front: the smallest x >= s; among equal x the latest in road order (the last of the run).
   int k = low;
   if (k < count && members[k] == self) ++k;
   if (k < count) {
-    const double front_x = x_at(k);
+    const double front_x = xs[k];
     int best = k;
-    for (int m = k + 1; m < count && x_at(m) == front_x; ++m) {
+    for (int m = k + 1; m < count && xs[m] == front_x; ++m) {
       if (members[m] != self) best = m;
     }
     result.front = members[best];
   }
   // Rear: the largest x < s; among equal x the earliest in road order (the first of the run).
   if (low > 0) {
-    const double rear_x = x_at(low - 1);
+    const double rear_x = xs[low - 1];
     int first = low - 1;
-    while (first > 0 && x_at(first - 1) == rear_x) --first;
+    while (first > 0 && xs[first - 1] == rear_x) --first;
     result.rear = members[first];
   }
   return result;

@@ -15,20 +15,49 @@ struct Neighbours {
   int rear = kNoVehicle;   // index of the following vehicle (s_v < s), or kNoVehicle
 };
 
+// Sorts `order`, the vehicle indices, by (x, road index); it is reset to 0..n-1 first when the
+// vehicle count changed. Insertion sort: the order barely changes between calls, and an already
+// sorted order costs one comparison per vehicle.
+void SortByX(const std::vector<Vehicle>& vehicles, std::vector<int>& order);
+
 class LaneIndex {
  public:
-  // Buckets every vehicle into each lane it is on with margin 1 (|r| <= 3 m), sorted by x.
-  void Build(const std::vector<Vehicle>& vehicles, int lanes_count);
+  // Buckets every vehicle into each lane it is on with margin 1 (|r| <= 3 m), sorted by x;
+  // `x_order` is the vehicle order of SortByX.
+  void Build(const std::vector<Vehicle>& vehicles, const std::vector<int>& x_order,
+             int lanes_count);
 
   // The neighbours of vehicles[self] on `lane`: front = smallest s_v >= s (a later vehicle wins
   // ties), rear = largest s_v < s (an earlier one wins ties).
   Neighbours Find(const std::vector<Vehicle>& vehicles, int self, int lane) const;
 
+  // Find(vehicles, self, vehicles[self].lane), mostly precomputed by Build (like every query,
+  // valid while positions and lanes are those Build saw; acting changes neither).
+  Neighbours FindOnOwnLane(const std::vector<Vehicle>& vehicles, int self) const {
+    const OwnLane& own = own_lane_[static_cast<std::size_t>(self)];
+    return own.known ? own.neighbours
+                     : Find(vehicles, self, vehicles[static_cast<std::size_t>(self)].lane);
+  }
+
  private:
-  std::vector<int> order_;        // all vehicles sorted by (x, road index)
+  // A vehicle's neighbours on its own lane, when Build could read them off a row.
+  struct OwnLane {
+    Neighbours neighbours;
+    bool known = false;
+  };
+
+  void Add(int vehicle, double x, int lane);
+  // Fills own_lane_ for the members of the rows without ties whose own lane the row is.
+  void ReadOwnLanes(const std::vector<Vehicle>& vehicles);
+  // The first position in `lane`'s row whose x is >= s.
+  int LowerBound(double s, int lane) const;
+
   int capacity_ = 0;              // vehicles per lane row of members_
   std::vector<int> counts_;       // vehicles on each lane
   std::vector<int> members_;      // lane-major rows of vehicle indices, sorted by (x, index)
+  std::vector<double> member_x_;  // the x of each entry of members_
+  std::vector<char> has_ties_;    // per lane: two members share an x
+  std::vector<OwnLane> own_lane_;  // per vehicle
 };
 
 }  // namespace fullcycle::env

@@ -7,6 +7,12 @@ inline constexpr double kLaneWidth = 4.0;        // [m] AbstractLane.DEFAULT_WID
 inline constexpr double kLaneLength = 10000.0;   // [m]
 inline constexpr double kLaneVehicleLength = 5.0;  // [m] AbstractLane.VEHICLE_LENGTH
 
+// Two lane ids, equal when only one candidate exists.
+struct LanePair {
+  int first;
+  int second;
+};
+
 // Lane i runs from (0, 4 i) to (10000, 4 i) with heading 0. In its local frame a world point
 // (x, y) has s = x and r = y - 4 i exactly.
 struct Road {
@@ -15,6 +21,17 @@ struct Road {
 
   static double LaneCenter(int lane) { return static_cast<double>(lane) * kLaneWidth; }
   static double Lateral(double y, int lane) { return y - LaneCenter(lane); }
+
+  // The lanes whose centres bracket y: floor(y / w) and floor(y / w) + 1, each clipped to
+  // [0, lanes_count - 1] (both 0 for a NaN y). y / w is exact (w is a power of two), and for
+  // 0 <= q < lanes_count - 1 truncation is floor, so no libm floor is needed.
+  static LanePair BracketingLanes(double y, int lanes_count) {
+    const double q = y / kLaneWidth;
+    if (!(q >= 0.0)) return {0, 0};
+    if (q >= lanes_count - 1) return {lanes_count - 1, lanes_count - 1};
+    const int below = static_cast<int>(q);
+    return {below, below + 1};
+  }
 
   // lane.on_lane(p, margin): |r| <= w/2 + margin and -5 <= s < L + 5.
   static bool OnLane(double x, double y, int lane, double margin) {

@@ -26,6 +26,10 @@ struct Info {
   bool crashed = false;
   int action = -1;      // the action passed to step (-1 after reset)
   RewardTerms rewards;
+  // Not in highway-env's info: the ego's target lane and the number of lanes, which the
+  // reasonable-action metric needs (and decorators keep).
+  int target_lane = 0;
+  int lanes_count = 0;
 };
 
 // What reset returns.

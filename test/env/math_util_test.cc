@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include "env/numpy_rng.h"
+#include "env/road.h"
 
 namespace fullcycle::env {
 namespace {
@@ -88,6 +89,42 @@ TEST_CASE("libm shortcuts keep the sign of zero", "[math]") {
   CHECK(std::signbit(Atan(-0.0)));
   CHECK(Cos(-0.0) == 1.0);
   CHECK(Sin(0.3) == std::sin(0.3));
+}
+
+TEST_CASE("Pow skips only pow(1, y), which is exactly 1", "[math]") {
+  NumpyRng rng(11);
+  for (int i = 0; i < 100000; ++i) {
+    const double y = (rng.NextDouble() * 2 - 1) * 100.0;
+    CHECK(Pow(1.0, y) == std::pow(1.0, y));
+    const double x = rng.NextDouble() * 2;
+    CHECK(Pow(x, y) == std::pow(x, y));
+  }
+  CHECK(Pow(1.0, std::nan("")) == 1.0);
+  CHECK(std::pow(1.0, std::nan("")) == 1.0);
+}
+
+TEST_CASE("BracketingLanes is floor(y / w) and its successor, clipped to the road", "[math]") {
+  NumpyRng rng(12);
+  auto expected = [](double y, int lanes_count) {
+    const double below = std::floor(y / kLaneWidth);
+    return LanePair{static_cast<int>(Clip(below, 0.0, lanes_count - 1.0)),
+                    static_cast<int>(Clip(below + 1.0, 0.0, lanes_count - 1.0))};
+  };
+  for (int i = 0; i < 200000; ++i) {
+    const int lanes_count = 1 + static_cast<int>(rng.Integers(8));
+    double y = (rng.NextDouble() * 1.5 - 0.25) * kLaneWidth * lanes_count;
+    if (i % 4 == 0) y = kLaneWidth * static_cast<double>(rng.Integers(10) - 1);  // centres
+    if (i % 8 == 1) y = std::nextafter(y, 0.0);
+    const LanePair got = Road::BracketingLanes(y, lanes_count);
+    const LanePair want = expected(y, lanes_count);
+    CHECK(got.first == want.first);
+    CHECK(got.second == want.second);
+  }
+  CHECK(Road::BracketingLanes(std::nan(""), 4).first == 0);
+  CHECK(Road::BracketingLanes(std::nan(""), 4).second == 0);
+  CHECK(Road::BracketingLanes(1e300, 4).first == 3);
+  CHECK(Road::BracketingLanes(-1e300, 4).second == 0);
+  CHECK(Road::BracketingLanes(-0.0, 4).second == 1);
 }
 
 }  // namespace
