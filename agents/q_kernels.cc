@@ -1,0 +1,216 @@
+// The fused evaluation of a QNetwork: forward and hand-written backward with ATen GEMMs.
+#include "agents/q_kernels.h"
+
+#include <ATen/ATen.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "agents/flat_parameters.h"
+#include "agents/q_network.h"
+
+namespace fullcycle::agents {
+namespace {
+
+// Floats per streamed gradient block (256 KiB): small enough to stay in L2 until consumed.
+constexpr std::int64_t kBlockFloats = 64 * 1024;
+
+}  // namespace
+
+QNetworkKernels::QNetworkKernels(const QNetworkImpl& net, std::int64_t max_rows,
+                                 const FlatParameters* flat, const at::Tensor& flat_grads)
+    : activation_(net.streams().front()->activation()),
+      num_actions_(net.num_actions()),
+      max_rows_(max_rows),
+      has_grads_(flat != nullptr && flat_grads.defined()) {
+  if (max_rows < 1) throw std::invalid_argument("QNetworkKernels: max_rows must be >= 1");
+  if (!net.trunk().is_empty()) trunk_ = PlanStack(*net.trunk(), max_rows, flat, flat_grads);
+  for (const auto& stream : net.streams()) {
+    streams_.push_back(PlanStack(*stream, max_rows, flat, flat_grads));
+  }
+  q_ = at::zeros({max_rows, num_actions_}, at::kFloat);
+  if (has_grads_) block_ = at::zeros({kBlockFloats}, at::kFloat);
+}
+
+QNetworkKernels::Stack QNetworkKernels::PlanStack(const LinearStackImpl& stack_module,
+                                                  std::int64_t max_rows, const FlatParameters* flat,
+                                                  const at::Tensor& flat_grads) const {
+  Stack stack;
+  const auto& layers = stack_module.layers();
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    Layer layer;
+    layer.weight = layers[i]->weight;
+    layer.bias = layers[i]->bias;
+    if (!layer.weight.is_contiguous() || !layer.bias.is_contiguous()) {
+      throw std::logic_error("QNetworkKernels: parameters must be contiguous");
+    }
+    if (has_grads_) {
+      layer.grad_weight = flat->ViewOf(flat_grads, layer.weight);
+      layer.grad_bias = flat->ViewOf(flat_grads, layer.bias);
+      layer.weight_offset = flat->OffsetOf(layer.weight);
+      layer.bias_offset = flat->OffsetOf(layer.bias);
+    }
+    const std::int64_t out_features = layer.weight.size(0);
+    layer.out = at::zeros({max_rows, out_features}, at::kFloat);
+    if (has_grads_) layer.grad = at::zeros({max_rows, out_features}, at::kFloat);
+    layer.activate = stack_module.activate_last() || i + 1 < layers.size();
+    stack.push_back(std::move(layer));
+  }
+  return stack;
+}
+
+at::Tensor QNetworkKernels::ForwardStack(Stack& stack, const at::Tensor& input, std::int64_t rows) {
+  at::Tensor h = input;
+  for (auto& layer : stack) {
+    at::Tensor out = layer.out.narrow(0, 0, rows);
+    at::addmm_out(out, layer.bias, h, layer.weight.t());
+    if (layer.activate) {
+      if (activation_ == Activation::kTanh) {
+        out.tanh_();
+      } else {
+        out.relu_();
+      }
+    }
+    h = out;
+  }
+  return h;
+}
+
+at::Tensor QNetworkKernels::Forward(const at::Tensor& x) {
+  const std::int64_t rows = x.size(0);
+  if (rows < 1 || rows > max_rows_ || !x.is_contiguous()) {
+    throw std::invalid_argument("QNetworkKernels::Forward: need 1..max_rows contiguous rows");
+  }
+  input_ = x;
+  rows_ = rows;
+  const at::Tensor features = trunk_.empty() ? x : ForwardStack(trunk_, x, rows);
+  if (streams_.size() == 1) return ForwardStack(streams_[0], features, rows);
+
+  // Dueling: Q = V + (A - mean_a A), row by row.
+  const float* value = ForwardStack(streams_[0], features, rows).data_ptr<float>();
+  const float* advantage = ForwardStack(streams_[1], features, rows).data_ptr<float>();
+  float* q = q_.data_ptr<float>();
+  const auto actions_f = static_cast<float>(num_actions_);
+  for (std::int64_t i = 0; i < rows; ++i) {
+    const float* a = advantage + i * num_actions_;
+    float sum = 0.0f;
+    for (std::int64_t k = 0; k < num_actions_; ++k) sum += a[k];
+    const float mean = sum / actions_f;
+    for (std::int64_t k = 0; k < num_actions_; ++k)
+      q[i * num_actions_ + k] = value[i] + (a[k] - mean);
+  }
+  return q_.narrow(0, 0, rows);
+}
+
+void QNetworkKernels::ActivationBackward(const at::Tensor& grad, const at::Tensor& out,
+                                         std::int64_t rows) const {
+  float* g = grad.data_ptr<float>();
+  const float* y = out.data_ptr<float>();
+  const std::int64_t n = rows * grad.size(1);
+  if (activation_ == Activation::kTanh) {
+    for (std::int64_t i = 0; i < n; ++i) g[i] = g[i] * (1.0f - y[i] * y[i]);
+  } else {
+    for (std::int64_t i = 0; i < n; ++i) g[i] = y[i] > 0.0f ? g[i] : 0.0f;
+  }
+}
+
+void QNetworkKernels::ParameterGradients(Layer& layer, const at::Tensor& grad_out,
+                                         const at::Tensor& input) {
+  if (sink_ == nullptr) {
+    at::mm_out(layer.grad_weight, grad_out.t(), input);
+    at::sum_out(layer.grad_bias, grad_out, /*dim=*/{0});
+    return;
+  }
+  // Blocks of whole weight rows: dW[o0:o0+n] = dZ[:, o0:o0+n]^T X.
+  const std::int64_t out_features = layer.weight.size(0);
+  const std::int64_t in_features = layer.weight.size(1);
+  const std::int64_t block_rows = std::max<std::int64_t>(1, kBlockFloats / in_features);
+  for (std::int64_t o0 = 0; o0 < out_features; o0 += block_rows) {
+    const std::int64_t n = std::min(block_rows, out_features - o0);
+    at::Tensor block = block_.narrow(0, 0, n * in_features).view({n, in_features});
+    at::mm_out(block, grad_out.narrow(1, o0, n).t(), input);
+    sink_->Consume(layer.weight_offset + o0 * in_features, n * in_features,
+                   block.data_ptr<float>());
+  }
+  at::Tensor bias_block = block_.narrow(0, 0, out_features);
+  at::sum_out(bias_block, grad_out, /*dim=*/{0});
+  sink_->Consume(layer.bias_offset, out_features, bias_block.data_ptr<float>());
+}
+
+// Each layer's input gradient is taken before its parameter gradients, so that a sink may
+// update the layer's parameters once they are handed over.
+void QNetworkKernels::BackwardStack(Stack& stack, at::Tensor grad_out, const at::Tensor& input,
+                                    const at::Tensor& input_grad, bool accumulate,
+                                    std::int64_t rows) {
+  for (std::size_t l = stack.size(); l-- > 0;) {
+    Layer& layer = stack[l];
+    const at::Tensor layer_input =
+        l > 0 ? stack[l - 1].out.narrow(0, 0, rows) : input.narrow(0, 0, rows);
+    at::Tensor grad_in;
+    if (l > 0) {
+      grad_in = stack[l - 1].grad.narrow(0, 0, rows);
+      at::mm_out(grad_in, grad_out, layer.weight);
+      ActivationBackward(grad_in, stack[l - 1].out, rows);
+    } else if (input_grad.defined()) {
+      if (accumulate) {
+        input_grad.addmm_(grad_out, layer.weight);
+      } else {
+        at::Tensor target = input_grad;
+        at::mm_out(target, grad_out, layer.weight);
+      }
+    }
+    ParameterGradients(layer, grad_out, layer_input);
+    if (l > 0) grad_out = grad_in;
+  }
+}
+
+void QNetworkKernels::Backward(const at::Tensor& grad_q) {
+  sink_ = nullptr;
+  BackwardAll(grad_q);
+}
+
+void QNetworkKernels::Backward(const at::Tensor& grad_q, GradientSink& sink) {
+  sink_ = &sink;
+  BackwardAll(grad_q);
+  sink_ = nullptr;
+}
+
+void QNetworkKernels::BackwardAll(const at::Tensor& grad_q) {
+  if (!has_grads_) throw std::logic_error("QNetworkKernels::Backward: built without gradients");
+  const std::int64_t rows = grad_q.size(0);
+  if (rows < 1 || rows > rows_ || grad_q.size(1) != num_actions_ || !grad_q.is_contiguous()) {
+    throw std::invalid_argument("QNetworkKernels::Backward: grad_q must be [rows <= batch, A]");
+  }
+  const at::Tensor features = trunk_.empty() ? input_ : trunk_.back().out;
+  const at::Tensor features_grad =
+      trunk_.empty() ? at::Tensor() : trunk_.back().grad.narrow(0, 0, rows);
+
+  if (streams_.size() == 1) {
+    BackwardStack(streams_[0], grad_q, features, features_grad, /*accumulate=*/false, rows);
+  } else {
+    // Dueling: dV = sum_a dQ; dA = dQ - (sum_a dQ) / A.
+    at::Tensor grad_value = streams_[0].back().grad.narrow(0, 0, rows);
+    at::Tensor grad_advantage = streams_[1].back().grad.narrow(0, 0, rows);
+    const float* dq = grad_q.data_ptr<float>();
+    float* dv = grad_value.data_ptr<float>();
+    float* da = grad_advantage.data_ptr<float>();
+    const auto actions = static_cast<float>(num_actions_);
+    for (std::int64_t i = 0; i < rows; ++i) {
+      float sum = 0.0f;
+      for (std::int64_t k = 0; k < num_actions_; ++k) sum += dq[i * num_actions_ + k];
+      dv[i] = sum;
+      const float mean = sum / actions;
+      for (std::int64_t k = 0; k < num_actions_; ++k) {
+        da[i * num_actions_ + k] = dq[i * num_actions_ + k] - mean;
+      }
+    }
+    BackwardStack(streams_[0], grad_value, features, features_grad, /*accumulate=*/false, rows);
+    BackwardStack(streams_[1], grad_advantage, features, features_grad, /*accumulate=*/true, rows);
+  }
+  if (!trunk_.empty()) {
+    ActivationBackward(features_grad, trunk_.back().out, rows);
+    BackwardStack(trunk_, features_grad, input_, at::Tensor(), /*accumulate=*/false, rows);
+  }
+}
+
+}  // namespace fullcycle::agents
