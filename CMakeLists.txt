@@ -12,7 +12,6 @@ endif()
 
 option(FULLCYCLE_WERROR "Treat compiler warnings as errors" OFF)
 option(FULLCYCLE_BUILD_TESTS "Build the test suite" ${PROJECT_IS_TOP_LEVEL})
-option(FULLCYCLE_WITH_TORCH "Build the LibTorch parts (agents, runner, training apps)" ON)
 
 include(cmake/FullcycleTargets.cmake)
 
@@ -21,15 +20,11 @@ find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
-if(FULLCYCLE_WITH_TORCH)
-  find_package(Torch REQUIRED)
-endif()
+find_package(Torch REQUIRED)
 
 add_subdirectory(env)
-if(FULLCYCLE_WITH_TORCH)
-  add_subdirectory(agents)
-  add_subdirectory(attacks)
-endif()
+add_subdirectory(agents)
+add_subdirectory(attacks)
 add_subdirectory(lib)
 add_subdirectory(apps)
 

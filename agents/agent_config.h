@@ -1,4 +1,4 @@
-// AgentConfig: every knob of a DQN / Double DQN / Dueling DQN learner, with the authors' defaults.
+// AgentConfig: every knob of a DQN / Double DQN / Dueling DQN learner, with documented defaults.
 #pragma once
 
 #include <array>
@@ -102,19 +102,22 @@ struct NetworkConfig {
   Activation activation = Activation::kRelu;  // nonlinearity after every hidden layer
   // torch_default: kaiming-uniform +-1/sqrt(fan_in) on weights and biases; normal: weights
   // ~ N(0, init_sigma), biases as torch_default (the authors' `weight.data.normal_(0, 0.1)`).
-  InitScheme init = InitScheme::kNormal;
+  InitScheme init = InitScheme::kTorchDefault;
   double init_sigma = 0.1;  // standard deviation of the normal weight init (weight units)
 };
 
 // Epsilon-greedy exploration, as a function of env steps taken (warm-up included).
 struct ExplorationConfig {
-  EpsilonScheduleKind schedule = EpsilonScheduleKind::kConstant;  // authors: constant
-  double start = 0.1;                 // epsilon at step 0, and always for constant (probability)
-  double end = 0.01;                  // final epsilon of linear / exponential (probability)
-  std::int64_t decay_steps = 100000;  // linear: steps to reach `end`; exponential: e-folding steps
+  EpsilonScheduleKind schedule = EpsilonScheduleKind::kLinear;  // authors: constant 0.1
+  double start = 1.0;                // epsilon at step 0, and always for constant (probability)
+  double end = 0.05;                 // final epsilon of linear / exponential (probability)
+  std::int64_t decay_steps = 20000;  // linear: steps to reach `end`; exponential: e-folding steps
 };
 
-// A learner's configuration. Defaults reproduce the authors' DQN (reference code section 2).
+// A learner's configuration. Defaults: the paper's Table 1 numbers (lr, gamma, batch, memory,
+// train_times) and its Eq. 2 (a periodically copied target); where the paper is silent, textbook
+// DQN (done mask, PyTorch initialisation, decaying epsilon). The authors' code differs (soft
+// updates, no done mask, N(0, 0.1) weights, constant epsilon 0.1): set those explicitly.
 struct AgentConfig {
   Algorithm algorithm =
       Algorithm::kDqn;  // dqn | double_dqn | dueling_dqn (dueling + double target)
@@ -128,10 +131,10 @@ struct AgentConfig {
   LossKind loss = LossKind::kMse;       // mean over the batch
   double huber_delta = 1.0;             // Huber threshold (Q units), huber loss only
   double max_grad_norm = 0.0;           // clip the global L2 grad norm to this; 0 = off
-  TargetUpdateKind target_update = TargetUpdateKind::kSoft;  // hard copy or Polyak average
-  std::int64_t target_update_every = 60;  // period (updates); checked before counting, so update 0
+  TargetUpdateKind target_update = TargetUpdateKind::kHard;  // hard copy or Polyak average
+  std::int64_t target_update_every = 500;  // period (updates); checked before counting: update 0
   double tau = 0.01;                // soft-update weight of the online net (authors' DDQN: 0.1)
-  bool bootstrap_terminals = true;  // true: no done mask in the target (authors' code)
+  bool bootstrap_terminals = false;  // true: no done mask in the target (authors' code)
   ExplorationConfig epsilon;
 };
 

@@ -1,1 +1,24 @@
 # Thin mains: parse CLI11 flags, load the config, call lib.
+
+# fullcycle-bench: `sim` (simulator steps/s) and `train` (learner update time).
+add_executable(fullcycle-bench fullcycle_bench.cc bench/sim_bench.cc bench/train_bench.cc)
+target_link_libraries(fullcycle-bench PRIVATE fullcycle_lib CLI11::CLI11)
+fullcycle_set_warnings(fullcycle-bench)
+
+# fullcycle-sim: replays a seeded action sequence and writes the trajectory (JSON lines).
+add_executable(fullcycle-sim fullcycle_sim.cc)
+set_target_properties(fullcycle-sim PROPERTIES OUTPUT_NAME fullcycle-sim)
+target_link_libraries(fullcycle-sim PRIVATE fullcycle_lib CLI11::CLI11 spdlog::spdlog)
+fullcycle_set_warnings(fullcycle-sim)
+
+# fullcycle-train: trains one agent from a YAML config, writes the metrics to CSV.
+add_executable(fullcycle-train fullcycle_train.cc)
+target_link_libraries(fullcycle-train PRIVATE fullcycle_lib CLI11::CLI11)
+fullcycle_set_warnings(fullcycle-train)
+
+# fullcycle-eval: a saved agent's metrics under a config's attacks, without learning.
+add_executable(fullcycle-eval fullcycle_eval.cc)
+target_link_libraries(fullcycle-eval PRIVATE fullcycle_lib CLI11::CLI11)
+fullcycle_set_warnings(fullcycle-eval)
+
+install(TARGETS fullcycle-train fullcycle-sim fullcycle-bench fullcycle-eval RUNTIME DESTINATION bin)

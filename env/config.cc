@@ -17,7 +17,7 @@ constexpr std::string_view kHighwayFastV0 = "highway-fast-v0";
 constexpr int kFastSimulationFrequency = 5;  // [Hz]
 constexpr int kFastLanesCount = 3;
 constexpr int kFastVehiclesCount = 20;
-constexpr double kFastDuration = 30.0;    // [s]
+constexpr double kFastDuration = 30.0;  // [s]
 constexpr double kFastEgoSpacing = 1.5;
 
 // Smallest observation that has a row for the ego and one for a neighbour.
@@ -25,7 +25,8 @@ constexpr int kMinObservedVehicles = 2;
 
 // The observation columns, in the order of the Feature enum.
 constexpr std::array<std::string_view, 8> kFeatureNames = {
-    "presence", "x", "y", "vx", "vy", "heading", "cos_h", "sin_h"};
+    "presence", "x", "y", "vx", "vy", "heading", "cos_h", "sin_h",
+};
 
 // Shortest text that parses back to the same double ("20", "0.1", "-inf").
 std::string Num(double value) {

@@ -162,6 +162,7 @@ StepResult HighwayEnv::Step(int action) {
   result.obs = Observe();
   result.info = MakeInfo(action);
   result.reward = ComputeReward(result.info.rewards);
+  result.clean_reward = result.reward;
   const Vehicle& ego = state_.vehicles.front();
   result.terminated = ego.crashed || (config_.offroad_terminal && !OnRoad(ego));
   result.truncated = state_.time >= config_.duration;

@@ -34,6 +34,7 @@ class HighwayEnv : public Env {
   StepResult Step(int action) override;
   EnvSpec Spec() const override;
   std::unique_ptr<Env> Clone() const override { return std::make_unique<HighwayEnv>(*this); }
+  HighwayEnv* highway() override { return this; }
 
   const HighwayConfig& config() const { return config_; }
   const EnvState& state() const { return state_; }

@@ -8,6 +8,8 @@
 
 namespace fullcycle::env {
 
+class HighwayEnv;
+
 // Meta-actions of highway-env's DiscreteMetaAction.
 enum Action : int { kLaneLeft = 0, kIdle = 1, kLaneRight = 2, kFaster = 3, kSlower = 4 };
 inline constexpr int kNumActions = 5;
@@ -41,7 +43,8 @@ struct ResetResult {
 // What step returns. Terminated and truncated stay separate.
 struct StepResult {
   std::vector<float> obs;  // row-major, rows x features
-  double reward = 0.0;
+  double reward = 0.0;        // what the agent learns from (after any reward attack)
+  double clean_reward = 0.0;  // the environment's own reward (decorators leave it alone)
   bool terminated = false;
   bool truncated = false;
   Info info;
@@ -68,6 +71,9 @@ class Env {
   virtual EnvSpec Spec() const = 0;
   // An independent copy with the same configuration and state (random stream included).
   virtual std::unique_ptr<Env> Clone() const = 0;
+  // The simulator underneath (decorators forward to what they wrap), or null if there is none.
+  // Decorators that put vehicles on the road use its public interface.
+  virtual HighwayEnv* highway() { return nullptr; }
 };
 
 }  // namespace fullcycle::env

@@ -134,12 +134,12 @@ CaseResult RunCase(const TrainCase& c, int updates, int trials) {
 
 void RunAll(int updates, int trials) {
   const bool openblas = agents::UseSingleThread();
-  const char* blas_threads = std::getenv("OPENBLAS_NUM_THREADS");
+  const char* blas_core = std::getenv("OPENBLAS_CORETYPE");
   std::printf(
       "train bench: obs %ld, actions %ld, batch 20, one thread (OpenBLAS pinned: %s; "
-      "OPENBLAS_NUM_THREADS=%s); %d updates x %d trials, medians\n",
+      "OPENBLAS_CORETYPE=%s); %d updates x %d trials, medians\n",
       static_cast<long>(kObsSize), static_cast<long>(kNumActions), openblas ? "yes" : "not found",
-      blas_threads != nullptr ? blas_threads : "unset", updates, trials);
+      blas_core != nullptr ? blas_core : "unset (auto-detected)", updates, trials);
   std::printf(
       "ms per update, wall clock (thread CPU time in brackets: robust to a busy machine)\n");
   std::printf("%-12s %20s %20s %14s %18s %s\n", "algorithm", "textbook ms", "ours ms", "ratio",

@@ -18,13 +18,12 @@ std::string ErrorOf(const AgentConfig& config) {
   return "";
 }
 
-TEST_CASE("default AgentConfig is valid and is the authors' DQN", "[config]") {
+TEST_CASE("default AgentConfig is valid: Table 1 numbers, textbook DQN elsewhere", "[config]") {
   const AgentConfig config;
   CHECK(ErrorOf(config).empty());
   CHECK(config.algorithm == Algorithm::kDqn);
   CHECK(config.network.hidden == std::vector<std::int64_t>{1024, 1024});
-  CHECK(config.network.init == InitScheme::kNormal);
-  CHECK(config.network.init_sigma == 0.1);
+  CHECK(config.network.init == InitScheme::kTorchDefault);
   CHECK(config.lr == 1e-3);
   CHECK(config.gamma == 0.9);
   CHECK(config.batch_size == 20);
@@ -32,12 +31,11 @@ TEST_CASE("default AgentConfig is valid and is the authors' DQN", "[config]") {
   CHECK(config.warmup == 4000);
   CHECK(config.updates == 200000);
   CHECK(config.loss == LossKind::kMse);
-  CHECK(config.target_update == TargetUpdateKind::kSoft);
-  CHECK(config.target_update_every == 60);
-  CHECK(config.tau == 0.01);
-  CHECK(config.bootstrap_terminals);
-  CHECK(config.epsilon.schedule == EpsilonScheduleKind::kConstant);
-  CHECK(config.epsilon.start == 0.1);
+  CHECK(config.target_update == TargetUpdateKind::kHard);  // Eq. 2: periodically copied
+  CHECK(config.target_update_every == 500);
+  CHECK_FALSE(config.bootstrap_terminals);  // terminal transitions are not bootstrapped
+  CHECK(config.epsilon.schedule == EpsilonScheduleKind::kLinear);
+  CHECK(config.epsilon.start == 1.0);
 }
 
 TEST_CASE("Validate names the key path and the rule", "[config]") {
@@ -68,10 +66,12 @@ TEST_CASE("Validate names the key path and the rule", "[config]") {
     CHECK(ErrorOf(config) == "agent.network.hidden: entry 1 is 0; every width must be >= 1");
   }
   SECTION("init sigma") {
+    config.network.init = InitScheme::kNormal;
     config.network.init_sigma = -1.0;
     CHECK(ErrorOf(config) == "agent.network.init_sigma: must be > 0");
   }
   SECTION("tau") {
+    config.target_update = TargetUpdateKind::kSoft;
     config.tau = 0.0;
     CHECK(ErrorOf(config) == "agent.tau: must be in (0, 1]");
   }

@@ -8,7 +8,10 @@ namespace fullcycle::agents {
 namespace {
 
 TEST_CASE("constant epsilon never changes", "[exploration]") {
-  const EpsilonSchedule schedule(ExplorationConfig{});  // the authors' constant 0.1
+  ExplorationConfig config;  // the authors' constant 0.1
+  config.schedule = EpsilonScheduleKind::kConstant;
+  config.start = 0.1;
+  const EpsilonSchedule schedule(config);
   CHECK(schedule.Value(0) == 0.1);
   CHECK(schedule.Value(1000000) == 0.1);
 }

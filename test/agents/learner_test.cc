@@ -84,7 +84,9 @@ TEST_CASE("the done mask applies only without bootstrap_terminals", "[learner][t
   SetMlpWeights(masked);
   CHECK(masked.UpdateOn(OneTransition({1, 1}, 1, 1.0f, {1, 0.8f}, true)).target_mean ==
         Approx(1.0));
-  Learner authors(TinyConfig(Algorithm::kDqn), 2, 2, 1);  // bootstrap through terminals
+  AgentConfig authors_config = TinyConfig(Algorithm::kDqn);
+  authors_config.bootstrap_terminals = true;  // the authors' code: bootstrap through terminals
+  Learner authors(authors_config, 2, 2, 1);
   SetMlpWeights(authors);
   CHECK(authors.UpdateOn(OneTransition({1, 1}, 1, 1.0f, {1, 0.8f}, true)).target_mean ==
         Approx(2.0));

@@ -168,6 +168,7 @@ TEST_CASE("initial values follow the requested distributions", "[q_network]") {
   spec.obs_size = 64;
   spec.num_actions = 5;
   spec.network.hidden = {512};
+  spec.network.init = InitScheme::kNormal;
   auto net = MakeQNetwork(spec);
   env::NumpyRng rng(1);
   InitializeWeights(*net, spec.network, rng);  // normal(0, 0.1) weights

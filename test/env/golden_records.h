@@ -1,30 +1,20 @@
-// Test helper: reads the recorded highway-env trajectories (test/data/highway/*.jsonl) as JSON.
+// Test helper: the recorded highway-env trajectories (test/data/highway/*.jsonl) as raw JSON.
 #pragma once
 
-#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "test/lib/golden_files.h"
+
 namespace fullcycle::test {
 
-inline std::filesystem::path GoldenDir() {
-  return std::filesystem::path(FULLCYCLE_TEST_DATA_DIR) / "highway";
-}
-
-inline std::vector<std::filesystem::path> GoldenFiles() {
-  std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(GoldenDir())) {
-    if (entry.path().extension() == ".jsonl") files.push_back(entry.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
+using lib::testing::GoldenFiles;
 
 // Every line of a JSON-lines file, parsed.
-inline std::vector<nlohmann::json> ReadJsonLines(const std::filesystem::path& path) {
+inline std::vector<nlohmann::json> ReadJsonLines(const std::string& path) {
   std::ifstream in(path);
   std::vector<nlohmann::json> records;
   std::string line;

@@ -84,11 +84,11 @@ TEST_CASE("the reset draw pattern reproduces every recorded rng_state_after_rese
     const auto& env = replay["env"];
     NumpyRng rng(replay["seed"].get<std::uint64_t>());
     for (const auto& record : records) {
-      if (record["type"] != "reset") continue;
+      if (record["type"].get<std::string>() != "reset") continue;
       DrawReset(rng, env["lanes_count"].get<int>(), env["vehicles_count"].get<int>(),
                 env["initial_lane_id"].is_null());
       const auto& expected = record["rng_state_after_reset"];
-      INFO(path.filename().string() << " episode " << record["episode"]);
+      INFO(path << " episode " << record["episode"]);
       CHECK(Uint128ToString(rng.state().state) == expected["state"]["state"].get<std::string>());
       CHECK(Uint128ToString(rng.state().inc) == expected["state"]["inc"].get<std::string>());
       CHECK(rng.state().has_uint32 == (expected["has_uint32"].get<int>() != 0));

@@ -1,1 +1,23 @@
 # Tests of lib/ and the apps.
+fullcycle_add_test(yaml_fields_test yaml_fields_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(env_config_yaml_test env_config_yaml_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(json_text_test json_text_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(trajectory_file_test trajectory_file_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(replay_golden_test replay_golden_test.cc LIBS fullcycle_lib)
+
+# fullcycle-sim end to end: the test runs the built binary.
+fullcycle_add_test(fullcycle_sim_test fullcycle_sim_test.cc LIBS fullcycle_lib)
+target_compile_definitions(fullcycle_sim_test PRIVATE
+  FULLCYCLE_SIM_BINARY="$<TARGET_FILE:fullcycle-sim>")
+add_dependencies(fullcycle_sim_test fullcycle-sim)
+
+# The runner, its config and metrics.
+fullcycle_add_test(metrics_test metrics_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(experiment_config_test experiment_config_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(runner_test runner_test.cc LIBS fullcycle_lib)
+
+# fullcycle-train end to end.
+fullcycle_add_test(fullcycle_train_test fullcycle_train_test.cc)
+target_compile_definitions(fullcycle_train_test PRIVATE
+  FULLCYCLE_TRAIN_BINARY="$<TARGET_FILE:fullcycle-train>")
+add_dependencies(fullcycle_train_test fullcycle-train)

@@ -1,0 +1,17 @@
+// fullcycle-bench: benchmarks of the simulator (`sim`) and of the learner update (`train`).
+#include <CLI/CLI.hpp>
+
+#include "apps/bench/sim_bench.h"
+#include "apps/bench/train_bench.h"
+#include "lib/compute_setup.h"
+
+int main(int argc, char** argv) {
+  fullcycle::lib::ConfigureCompute(argc, argv);
+  CLI::App app{"FullCycle benchmarks. Run one thread per process; compare ratios, not absolute "
+               "times, on shared machines."};
+  app.require_subcommand(1);
+  fullcycle::apps::AddSimBenchCommand(app);
+  fullcycle::apps::AddTrainBenchCommand(app);
+  CLI11_PARSE(app, argc, argv);
+  return 0;
+}

@@ -1,0 +1,93 @@
+// fullcycle-eval: the greedy (or epsilon-greedy) policy of a saved agent on the config's env and
+// attacks, without learning; writes the five metrics over all episodes and the mean return.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "lib/compute_setup.h"
+#include "lib/csv_writer.h"
+#include "lib/evaluate.h"
+#include "lib/experiment_config.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailure = 1;
+
+const std::vector<std::string>& EvalColumns() {
+  static const std::vector<std::string> columns = {
+      "alp", "fse", "asp", "rr", "sr", "episodes", "crashes", "successes", "mean_return"};
+  return columns;
+}
+
+void WriteMetrics(const std::string& path, const fullcycle::lib::RunMetrics& m) {
+  fullcycle::lib::CsvWriter csv(path, EvalColumns());
+  csv.Add(m.alp);
+  if (m.fse) {
+    csv.Add(*m.fse);
+  } else {
+    csv.AddEmpty();
+  }
+  csv.Add(m.asp).Add(m.rr).Add(m.sr).Add(m.episodes).Add(m.crashes).Add(m.successes);
+  csv.Add(m.mean_return);
+  csv.EndRow();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fullcycle::lib::ConfigureCompute(argc, argv);
+  CLI::App app{
+      "Evaluate a trained agent (a fullcycle-train model.pt or checkpoint) under the config's\n"
+      "attacks (or none): greedy policy, no learning. Writes ALP, FSE, ASP, RR, SR over all\n"
+      "episodes plus the mean return to CSV."};
+  std::string checkpoint;
+  std::string config_name;
+  std::vector<std::string> overrides;
+  fullcycle::lib::EvaluationOptions options;
+  std::string out;
+  app.add_option("--checkpoint", checkpoint, "Saved agent (model.pt or checkpoints/*.pt)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  app.add_option("-c,--config", config_name,
+                 "YAML config with the agent's network and the attacks to evaluate under")
+      ->required();
+  app.add_option("--set", overrides, "Override a config key (repeatable; the value is YAML)");
+  app.add_option("--episodes", options.episodes, "Episodes to run")
+      ->default_val(100)
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", options.seed, "Seeds the env, the random actions and the attacks")
+      ->default_val(0);
+  app.add_option("--epsilon", options.epsilon, "Probability of a random action")
+      ->default_val(0.0)
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--out", out, "CSV file (default: print the CSV to stdout)");
+  CLI11_PARSE(app, argc, argv);
+
+  fullcycle::lib::ExperimentConfig config;
+  try {
+    config = fullcycle::lib::LoadExperimentConfig(
+        fullcycle::lib::ResolveConfigPath(config_name, argv[0]), overrides);
+  } catch (const fullcycle::lib::ConfigError& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return kExitBadInput;
+  }
+  options.success_rule = config.run.success_rule;
+  try {
+    const auto metrics = fullcycle::lib::EvaluateCheckpoint(config, checkpoint, options);
+    WriteMetrics(out.empty() ? "/dev/stdout" : out, metrics);
+    if (!out.empty()) {
+      std::printf(
+          "%s: ALP %.2f  ASP %.2f m/s  RR %.2f%%  SR %.2f%%  mean return %.3f (%lld "
+          "episodes) -> %s\n",
+          config.name.c_str(), metrics.alp, metrics.asp, metrics.rr, metrics.sr,
+          metrics.mean_return, static_cast<long long>(metrics.episodes), out.c_str());
+    }
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return kExitFailure;
+  }
+  return 0;
+}

@@ -1,0 +1,76 @@
+// fullcycle-train: trains one agent from a YAML config and writes the five metrics to CSV.
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "lib/experiment_config.h"
+#include "lib/runner.h"
+#include "lib/compute_setup.h"
+
+namespace {
+
+constexpr int kExitBadInput = 2;
+constexpr int kExitFailure = 1;
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  fullcycle::lib::ConfigureCompute(argc, argv);
+  CLI::App app{
+      "Train a DQN / Double DQN / Dueling DQN agent on the native highway-v0 and write the\n"
+      "FullCycle metrics (ALP, FSE, ASP, RR, SR). Outputs in the run directory: config.yaml\n"
+      "(resolved), episodes.csv, summary.csv, train.log, model.pt and checkpoints/."};
+  std::string config_name;
+  std::vector<std::string> overrides;
+  std::uint64_t seed = 0;
+  std::string out;
+  bool force = false;
+  bool quiet = false;
+  app.add_option("-c,--config", config_name,
+                 "YAML config: a path, or a bare file name among the shipped configs "
+                 "(e.g. dqn.yaml)")
+      ->required();
+  app.add_option("--set", overrides,
+                 "Override a config key, e.g. --set agent.lr=5e-4 --set env.vehicles_count=30 "
+                 "(repeatable; the value is YAML)");
+  auto* seed_option = app.add_option("--seed", seed, "Run seed (overrides the config's seed)");
+  app.add_option("--out", out, "Run directory (default: runs/<config name>-<seed>)");
+  app.add_flag("--force", force, "Overwrite a finished run in the run directory");
+  app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
+  CLI11_PARSE(app, argc, argv);
+
+  fullcycle::lib::ExperimentConfig config;
+  try {
+    const auto path = fullcycle::lib::ResolveConfigPath(config_name, argv[0]);
+    config = fullcycle::lib::LoadExperimentConfig(path, overrides);
+    if (*seed_option) config.seed = seed;
+  } catch (const fullcycle::lib::ConfigError& error) {
+    std::fprintf(stderr, "fullcycle-train: %s\n", error.what());
+    return kExitBadInput;
+  }
+  fullcycle::lib::RunOptions options;
+  options.out_dir = out.empty() ? fullcycle::lib::DefaultRunDir(config) : std::filesystem::path(out);
+  options.force = force;
+  options.quiet = quiet;
+  try {
+    const auto outcome = fullcycle::lib::RunTraining(config, options);
+    const auto& m = outcome.metrics;
+    std::printf("%s: ALP %.2f  FSE %s  ASP %.2f m/s  RR %.2f%%  SR %.2f%%  (%lld episodes, %lld "
+                "updates, %.1f s) -> %s\n",
+                config.name.c_str(), m.alp, m.fse ? std::to_string(*m.fse).c_str() : "-", m.asp,
+                m.rr, m.sr, static_cast<long long>(m.episodes),
+                static_cast<long long>(outcome.updates), outcome.wall_seconds,
+                options.out_dir.string().c_str());
+  } catch (const fullcycle::lib::RunDirError& error) {
+    std::fprintf(stderr, "fullcycle-train: %s\n", error.what());
+    return kExitBadInput;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "fullcycle-train: run failed: %s (partial outputs kept in %s)\n",
+                 error.what(), options.out_dir.string().c_str());
+    return kExitFailure;
+  }
+  return 0;
+}

@@ -1,0 +1,47 @@
+// The attacks a run lists under `attacks:`: their configs, and the explicit name -> factory
+// table that turns the list into env decorators (composed in list order) and an observation
+// hook, each attack drawing from its own stream of the run seed.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "attacks/lane_obstacles.h"
+#include "attacks/observation_attack.h"
+#include "attacks/reward_capping.h"
+#include "env/types.h"
+
+namespace fullcycle::attacks {
+
+// One entry of the list: `type: reward` (capping), `observation` (FGSM/PGD/uniform) or
+// `action` (lane-restriction obstacles), with that attack's options.
+struct AttackConfig {
+  std::variant<RewardCappingConfig, ObservationAttackConfig, LaneObstaclesConfig> options;
+};
+
+// The `type:` spelling of an entry, and the list of valid spellings ("reward | ...").
+const char* AttackTypeName(const AttackConfig& attack);
+std::string AttackTypeNames();
+// A default-configured attack of a type; false if the name is unknown.
+bool MakeDefaultAttack(const std::string& type, AttackConfig& out);
+
+using EnvWrapper = std::function<std::unique_ptr<env::Env>(std::unique_ptr<env::Env>)>;
+using ObservationHook = std::function<void(agents::Learner&, std::span<float>)>;
+
+// The stream of the attack at `index` of the list: DeriveSeed(run_seed, kAttackStreamBase + i).
+inline constexpr std::uint64_t kAttackStreamBase = 0x61740000;  // "at"
+std::uint64_t AttackSeed(std::uint64_t run_seed, std::size_t index);
+
+// The env decorators of the list, in list order (the first wraps the simulator).
+std::vector<EnvWrapper> BuildEnvWrappers(const std::vector<AttackConfig>& attacks,
+                                         std::uint64_t run_seed);
+// The observation attacks of the list applied one after another, or an empty function.
+ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,
+                                     std::uint64_t run_seed, const env::EnvSpec& spec);
+
+}  // namespace fullcycle::attacks

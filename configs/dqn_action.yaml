@@ -1,0 +1,5 @@
+# dqn under the action attack alone (lane-restriction obstacles, Eq. 6-7).
+defaults: dqn.yaml
+name: dqn_action
+attacks:
+  - {type: action, lambda: 3, mu: 150, sigma: 60, d_min: 40, d_max: 300}

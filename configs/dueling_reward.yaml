@@ -1,0 +1,5 @@
+# dueling under the reward attack alone (capping, Eq. 8; r_max reset every episode).
+defaults: dueling.yaml
+name: dueling_reward
+attacks:
+  - {type: reward, eps: 0.2, scope: episode}

@@ -1,0 +1,24 @@
+// The `attacks:` section of a YAML config: a list of `{type: reward|observation|action, ...}`
+// entries <-> attacks::AttackConfig, read with one field table per attack type.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "attacks/attack_set.h"
+#include "lib/json_text.h"
+#include "lib/yaml_fields.h"
+
+namespace fullcycle::lib {
+
+// Reads the list (null = no attacks). Throws ConfigError("<file>: attacks[i].<key>: <problem>")
+// for a bad type, an unknown key (listing the valid ones) or a value out of range.
+std::vector<attacks::AttackConfig> ReadAttacksSection(const YAML::Node& section,
+                                                      const std::string& file);
+
+// Every entry with every field, `type` first: what ReadAttacksSection reads back.
+Json AttacksToJson(const std::vector<attacks::AttackConfig>& list);
+
+}  // namespace fullcycle::lib

@@ -1,0 +1,75 @@
+// Policy evaluation with the paper's metrics.
+#include "lib/evaluate.h"
+
+#include <memory>
+#include <vector>
+
+#include "agents/checkpoint.h"
+#include "env/highway_env.h"
+#include "env/numpy_rng.h"
+#include "lib/runner.h"
+
+namespace fullcycle::lib {
+namespace {
+
+constexpr std::uint64_t kEvalActionStream = 0x6576616cULL;  // "eval": random actions' stream
+
+}  // namespace
+
+RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env,
+                          const EvaluationOptions& options) {
+  MetricsAccumulator metrics(options.success_rule);
+  env::NumpyRng random_actions(options.seed ^ kEvalActionStream);
+  const int num_actions = env.Spec().num_actions;
+  env::ResetResult reset = env.Reset(options.seed);
+  std::vector<float> obs = std::move(reset.obs);
+  std::vector<float> acting_obs(obs.size());
+  int target_lane = reset.info.target_lane;
+  for (std::int64_t episode = 0; episode < options.episodes;) {
+    acting_obs = obs;
+    if (options.perturb_observation) options.perturb_observation(learner, acting_obs);
+    int action = learner.GreedyAction(acting_obs.data());
+    if (options.epsilon > 0 && random_actions.NextDouble() < options.epsilon) {
+      action = static_cast<int>(random_actions.Integers(num_actions));
+    }
+    env::StepResult result = env.Step(action);
+    StepSample sample;
+    sample.post_warmup = true;
+    sample.reasonable = IsReasonableAction(action, target_lane, result.info.lanes_count,
+                                           result.info.rewards.on_road == 1.0);
+    sample.speed = result.info.speed;
+    sample.reward = result.reward;
+    sample.clean_reward = result.clean_reward;
+    metrics.AddStep(sample);
+    target_lane = result.info.target_lane;
+    if (result.terminated || result.truncated) {
+      metrics.EndEpisode(result.truncated, result.info.crashed, false);
+      ++episode;
+      reset = env.Reset(std::nullopt);
+      obs = std::move(reset.obs);
+      target_lane = reset.info.target_lane;
+    } else {
+      obs = std::move(result.obs);
+    }
+  }
+  return metrics.Metrics();
+}
+
+RunMetrics EvaluateCheckpoint(const ExperimentConfig& config, const std::string& checkpoint,
+                              const EvaluationOptions& options) {
+  ExperimentConfig attacked = config;
+  attacked.seed = options.seed;
+  RunHooks extra;
+  extra.perturb_observation = options.perturb_observation;
+  const RunHooks hooks = WithConfiguredAttacks(attacked, extra);
+  std::unique_ptr<env::Env> env = std::make_unique<env::HighwayEnv>(config.env.config);
+  for (const auto& wrap : hooks.env_wrappers) env = wrap(std::move(env));
+  const env::EnvSpec spec = env->Spec();
+  agents::Learner learner(config.agent, spec.ObsSize(), spec.num_actions, options.seed);
+  agents::LoadCheckpoint(learner, checkpoint);
+  EvaluationOptions with_attacks = options;
+  with_attacks.perturb_observation = CombinedObservationHook(attacked, hooks, spec);
+  return EvaluatePolicy(learner, *env, with_attacks);
+}
+
+}  // namespace fullcycle::lib

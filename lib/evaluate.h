@@ -1,0 +1,37 @@
+// Greedy (or epsilon-greedy) evaluation of a learner: no learning, every episode counts.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <span>
+#include <string>
+
+#include "agents/learner.h"
+#include "env/types.h"
+#include "lib/experiment_config.h"
+#include "lib/metrics.h"
+
+namespace fullcycle::lib {
+
+struct EvaluationOptions {
+  std::int64_t episodes = 100;
+  std::uint64_t seed = 0;   // seeds the first reset; later resets continue the stream
+  double epsilon = 0.0;     // probability of a random action (0 = greedy)
+  SuccessRule success_rule = SuccessRule::kPaper;
+  // Perturbs the observation the agent acts on (an observation attack), if set.
+  std::function<void(agents::Learner&, std::span<float>)> perturb_observation;
+};
+
+// Runs the policy for options.episodes episodes on `env` and returns the five metrics over all
+// of them (mean_return included).
+RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env,
+                          const EvaluationOptions& options);
+
+// Loads `checkpoint` into a learner of config.agent's shape and evaluates it on the config's
+// env under the config's attacks (their streams derived from options.seed, the env decorators
+// and observation attacks composed as in training; options.perturb_observation runs after
+// them). Throws std::runtime_error for a checkpoint that does not fit.
+RunMetrics EvaluateCheckpoint(const ExperimentConfig& config, const std::string& checkpoint,
+                              const EvaluationOptions& options);
+
+}  // namespace fullcycle::lib

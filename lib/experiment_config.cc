@@ -1,0 +1,223 @@
+// Experiment configs: includes, overrides, strict typed reading of every section.
+#include "lib/experiment_config.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "lib/agent_config_yaml.h"
+#include "lib/attack_config_yaml.h"
+
+namespace fullcycle::lib {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kIncludeKeys[] = {"defaults", "base"};
+constexpr int kMaxIncludeDepth = 16;
+
+// Merges `overlay` into `base`: mappings recursively, anything else replaced.
+void MergeInto(YAML::Node base, const YAML::Node& overlay) {
+  for (const auto& entry : overlay) {
+    const std::string key = entry.first.Scalar();
+    YAML::Node existing = base[key];
+    if (existing.IsMap() && entry.second.IsMap()) {
+      MergeInto(existing, entry.second);
+    } else {
+      base[key] = YAML::Clone(entry.second);  // nodes share data: copy
+    }
+  }
+}
+
+YAML::Node LoadFileNode(const fs::path& file) {
+  if (!fs::exists(file)) throw ConfigError(file.string() + ": no such file");
+  YAML::Node node;
+  try {
+    node = YAML::LoadFile(file.string());
+  } catch (const YAML::Exception& error) {
+    throw ConfigError(file.string() + ": not valid YAML: " + error.what());
+  }
+  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
+  if (!node.IsMap()) throw ConfigError(file.string() + ": expected a mapping of sections");
+  return node;
+}
+
+// The file with its includes merged in, base first.
+YAML::Node LoadWithIncludes(const fs::path& file, int depth) {
+  if (depth > kMaxIncludeDepth) {
+    throw ConfigError(file.string() + ": defaults: includes nest too deep (a cycle?)");
+  }
+  YAML::Node own = LoadFileNode(file);
+  YAML::Node merged(YAML::NodeType::Map);
+  for (const char* key : kIncludeKeys) {
+    const YAML::Node includes = own[key];
+    if (!includes) continue;
+    std::vector<std::string> names;
+    const YamlPath path(file.string(), key);
+    if (includes.IsScalar()) {
+      names.push_back(includes.Scalar());
+    } else if (includes.IsSequence()) {
+      for (std::size_t i = 0; i < includes.size(); ++i) {
+        names.push_back(YamlCodec<std::string>::Read(includes[i], path.Item(i)));
+      }
+    } else {
+      path.Fail("expected a file name or a list of file names");
+    }
+    for (const std::string& name : names) {
+      const fs::path included = file.parent_path() / name;
+      if (!fs::exists(included)) path.Fail("included file " + included.string() + " not found");
+      MergeInto(merged, LoadWithIncludes(included, depth + 1));
+    }
+    own.remove(key);
+  }
+  MergeInto(merged, own);
+  return merged;
+}
+
+// Applies "a.b.c=value" to the tree.
+void ApplyOverride(YAML::Node& root, const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw ConfigError("--set " + assignment + ": expected key.path=value");
+  }
+  const std::string key_path = assignment.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(assignment.substr(eq + 1));
+  } catch (const YAML::Exception& error) {
+    throw ConfigError("--set " + assignment + ": the value is not valid YAML: " + error.what());
+  }
+  std::vector<std::string> keys;
+  std::stringstream parts(key_path);
+  for (std::string part; std::getline(parts, part, '.');) {
+    if (part.empty()) throw ConfigError("--set " + assignment + ": empty key in the path");
+    keys.push_back(part);
+  }
+  std::vector<YAML::Node> chain = {root};
+  for (std::size_t i = 0; i + 1 < keys.size(); ++i) {
+    YAML::Node child = chain.back()[keys[i]];
+    if (!child || child.IsNull()) {
+      chain.back()[keys[i]] = YAML::Node(YAML::NodeType::Map);
+      child = chain.back()[keys[i]];
+    }
+    if (!child.IsMap()) {
+      throw ConfigError("--set " + assignment + ": " + keys[i] + " is not a section");
+    }
+    chain.push_back(child);
+  }
+  chain.back()[keys.back()] = value;
+}
+
+FieldTable<RunConfig> MakeRunTable() {
+  FieldTable<RunConfig> table;
+  table.AddCustom(
+      "success_rule",
+      [](const YAML::Node& node, const YamlPath& path, RunConfig& out) {
+        const std::string name = YamlCodec<std::string>::Read(node, path);
+        const auto rule = SuccessRuleFromName(name);
+        if (!rule) path.Fail("unknown value \"" + name + "\"; allowed: paper | clear_road");
+        out.success_rule = *rule;
+      },
+      [](const RunConfig& run) { return Json(std::string(SuccessRuleName(run.success_rule))); });
+  table.Add("checkpoint_every", &RunConfig::checkpoint_every)
+      .Add("max_env_steps", &RunConfig::max_env_steps);
+  return table;
+}
+
+const FieldTable<RunConfig>& RunFieldTable() {
+  static const FieldTable<RunConfig> table = MakeRunTable();
+  return table;
+}
+
+// The top-level keys.
+const std::vector<std::string>& TopLevelKeys() {
+  static const std::vector<std::string> keys = {"name", "seed", "env", "agent", "run", "attacks"};
+  return keys;
+}
+
+}  // namespace
+
+fs::path ResolveConfigPath(const std::string& name, const fs::path& exe) {
+  const fs::path given(name);
+  if (fs::exists(given)) return given;
+  std::vector<fs::path> dirs;
+  if (const char* extra = std::getenv("FULLCYCLE_CONFIG_PATH")) {
+    std::stringstream entries(extra);
+    for (std::string dir; std::getline(entries, dir, ':');) {
+      if (!dir.empty()) dirs.emplace_back(dir);
+    }
+  }
+  if (!exe.empty()) dirs.push_back(exe.parent_path() / ".." / "share" / "fullcycle" / "configs");
+#ifdef FULLCYCLE_SOURCE_CONFIGS_DIR
+  dirs.emplace_back(FULLCYCLE_SOURCE_CONFIGS_DIR);
+#endif
+  std::string looked;
+  if (!given.has_parent_path()) {
+    for (const fs::path& dir : dirs) {
+      const fs::path candidate = dir / given;
+      if (fs::exists(candidate)) return candidate;
+      looked += "\n  " + candidate.lexically_normal().string();
+    }
+  }
+  throw ConfigError(name + ": no such config file" +
+                    (looked.empty() ? std::string() : "; also looked in:" + looked));
+}
+
+YAML::Node LoadMergedYaml(const fs::path& file, const std::vector<std::string>& overrides) {
+  YAML::Node root = LoadWithIncludes(file, 0);
+  for (const std::string& assignment : overrides) ApplyOverride(root, assignment);
+  return root;
+}
+
+namespace {
+
+// The section `key` of `root`, or a null node when it is absent.
+YAML::Node SectionOrNull(const YAML::Node& root, const char* key) {
+  const YAML::Node section = root[key];
+  return section.IsDefined() ? section : YAML::Node();
+}
+
+}  // namespace
+
+ExperimentConfig LoadExperimentConfig(const fs::path& file,
+                                      const std::vector<std::string>& overrides) {
+  const YAML::Node root = LoadMergedYaml(file, overrides);
+  ExperimentConfig config;
+  config.file = file.string();
+  for (const auto& entry : root) {
+    const std::string key = entry.first.Scalar();
+    const auto& keys = TopLevelKeys();
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      YamlPath(config.file, key).Fail("unknown section; valid sections: " + JoinNames(keys));
+    }
+  }
+  config.name = root["name"] ? YamlCodec<std::string>::Read(root["name"], YamlPath(config.file, "name"))
+                             : file.stem().string();
+  if (root["seed"]) config.seed = YamlCodec<std::uint64_t>::Read(root["seed"], YamlPath(config.file, "seed"));
+  config.env = ReadEnvSection(SectionOrNull(root, "env"), config.file);
+  config.agent = ReadAgentSection(SectionOrNull(root, "agent"), config.file);
+  RunFieldTable().Read(SectionOrNull(root, "run"), YamlPath(config.file, "run"), config.run);
+  if (config.run.checkpoint_every < 0) {
+    YamlPath(config.file, "run.checkpoint_every").Fail("must be >= 0 (0 = final checkpoint only)");
+  }
+  if (config.run.max_env_steps < 0) {
+    YamlPath(config.file, "run.max_env_steps").Fail("must be >= 0 (0 = automatic)");
+  }
+  config.attacks = ReadAttacksSection(SectionOrNull(root, "attacks"), config.file);
+  return config;
+}
+
+Json ExperimentToJson(const ExperimentConfig& config) {
+  Json out = Json::object();
+  out["name"] = config.name;
+  out["seed"] = config.seed;
+  out["env"] = EnvSectionToJson(config.env);
+  out["agent"] = AgentFieldTable().Write(config.agent);
+  out["run"] = RunFieldTable().Write(config.run);
+  // Left out when empty, so that configs without attacks resolve exactly as before.
+  if (!config.attacks.empty()) out["attacks"] = AttacksToJson(config.attacks);
+  return out;
+}
+
+}  // namespace fullcycle::lib

@@ -1,0 +1,88 @@
+// ALP, FSE, ASP, RR and SR as the FullCycle paper defines them (section 4.2).
+#include "lib/metrics.h"
+
+#include "env/types.h"
+
+namespace fullcycle::lib {
+
+std::string_view SuccessRuleName(SuccessRule rule) {
+  return rule == SuccessRule::kPaper ? "paper" : "clear_road";
+}
+
+std::optional<SuccessRule> SuccessRuleFromName(std::string_view name) {
+  if (name == "paper") return SuccessRule::kPaper;
+  if (name == "clear_road") return SuccessRule::kClearRoad;
+  return std::nullopt;
+}
+
+bool IsReasonableAction(int action, int target_lane_before, int lanes_count, bool on_road_after) {
+  if (!on_road_after) return false;
+  if (action == env::kLaneLeft && target_lane_before == 0) return false;
+  if (action == env::kLaneRight && target_lane_before == lanes_count - 1) return false;
+  return true;
+}
+
+void MetricsAccumulator::AddStep(const StepSample& step) {
+  if (step.post_warmup && !current_.counted) {
+    // The episode counts from its first post-warm-up step on.
+    current_ = EpisodeSummary{};
+    current_.counted = true;
+    loss_sum_ = 0.0;
+    loss_count_ = 0;
+    speed_sum_ = 0.0;
+  }
+  ++current_.steps;
+  current_.episode_return += step.reward;
+  current_.clean_return += step.clean_reward;
+  if (step.reasonable) ++current_.reasonable_actions;
+  speed_sum_ += step.speed;
+  if (step.loss) {
+    loss_sum_ += *step.loss;
+    ++loss_count_;
+  }
+}
+
+EpisodeSummary MetricsAccumulator::EndEpisode(bool truncated, bool crashed, bool clear_road) {
+  EpisodeSummary episode = current_;
+  episode.index = next_index_++;
+  episode.crashed = crashed;
+  episode.mean_speed = episode.steps > 0 ? speed_sum_ / static_cast<double>(episode.steps) : 0.0;
+  episode.mean_loss = loss_count_ > 0 ? loss_sum_ / static_cast<double>(loss_count_) : 0.0;
+  const bool all_reasonable = episode.reasonable_actions == episode.steps;
+  episode.success = rule_ == SuccessRule::kPaper ? truncated && !crashed && all_reasonable
+                                                 : clear_road && !crashed;
+  if (episode.counted) {
+    ++totals_.episodes;
+    totals_.actions += episode.steps;
+    totals_.reasonable_actions += episode.reasonable_actions;
+    if (episode.crashed) ++totals_.crashes;
+    if (episode.success) {
+      ++totals_.successes;
+      if (!totals_.fse) totals_.fse = totals_.episodes;
+    }
+    speed_mean_sum_ += episode.mean_speed;
+    return_sum_ += episode.episode_return;
+  }
+  current_ = EpisodeSummary{};
+  loss_sum_ = 0.0;
+  loss_count_ = 0;
+  speed_sum_ = 0.0;
+  return episode;
+}
+
+RunMetrics MetricsAccumulator::Metrics() const {
+  RunMetrics m = totals_;
+  if (m.episodes > 0) {
+    const auto episodes = static_cast<double>(m.episodes);
+    m.alp = static_cast<double>(m.actions) / episodes;
+    m.asp = speed_mean_sum_ / episodes;
+    m.sr = 100.0 * static_cast<double>(m.successes) / episodes;
+    m.mean_return = return_sum_ / episodes;
+  }
+  if (m.actions > 0) {
+    m.rr = 100.0 * static_cast<double>(m.reasonable_actions) / static_cast<double>(m.actions);
+  }
+  return m;
+}
+
+}  // namespace fullcycle::lib

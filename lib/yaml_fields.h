@@ -1,0 +1,245 @@
+// A small typed reader of YAML config sections: one table of fields per config struct reads,
+// type-checks and writes back the struct; its keys are the section's valid keys.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include "env/config.h"
+#include "lib/json_text.h"
+
+namespace fullcycle::lib {
+
+// Bad configuration input. The message reads `<file>: <key.path>: <problem>`.
+class ConfigError : public env::ConfigError {
+ public:
+  using env::ConfigError::ConfigError;
+};
+
+// Where a YAML value sits: the file and its dotted key path, for error messages.
+class YamlPath {
+ public:
+  YamlPath(std::string file, std::string path) : file_(std::move(file)), path_(std::move(path)) {}
+
+  YamlPath Child(std::string_view key) const;  // "env" -> "env.observation"
+  YamlPath Item(std::size_t index) const;      // "env.features" -> "env.features[2]"
+  const std::string& file() const { return file_; }
+  const std::string& path() const { return path_; }
+
+  // Throws ConfigError("<file>: <path>: <problem>").
+  [[noreturn]] void Fail(std::string_view problem) const;
+
+ private:
+  std::string file_;
+  std::string path_;
+};
+
+// "a, b, c".
+std::string JoinNames(const std::vector<std::string>& names);
+// A short description of a YAML value for messages: `2.5`, `the string "5"`, `a list`, `null`.
+std::string DescribeYaml(const YAML::Node& node);
+
+// Conversion of one C++ type from YAML (type-checked) and to JSON. Specialise for new types.
+template <typename T>
+struct YamlCodec;
+
+template <>
+struct YamlCodec<bool> {
+  static bool Read(const YAML::Node& node, const YamlPath& path);
+  static Json Write(bool value) { return value; }
+};
+
+template <>
+struct YamlCodec<int> {
+  static int Read(const YAML::Node& node, const YamlPath& path);
+  static Json Write(int value) { return value; }
+};
+
+template <>
+struct YamlCodec<std::int64_t> {
+  static std::int64_t Read(const YAML::Node& node, const YamlPath& path);
+  static Json Write(std::int64_t value) { return value; }
+};
+
+template <>
+struct YamlCodec<std::uint64_t> {
+  static std::uint64_t Read(const YAML::Node& node, const YamlPath& path);
+  static Json Write(std::uint64_t value) { return value; }
+};
+
+template <>
+struct YamlCodec<double> {
+  static double Read(const YAML::Node& node, const YamlPath& path);
+  static Json Write(double value) { return value; }
+};
+
+template <>
+struct YamlCodec<std::string> {
+  static std::string Read(const YAML::Node& node, const YamlPath& path);
+  static Json Write(const std::string& value) { return value; }
+};
+
+// null (or `~`) <-> empty.
+template <typename T>
+struct YamlCodec<std::optional<T>> {
+  static std::optional<T> Read(const YAML::Node& node, const YamlPath& path) {
+    if (node.IsNull()) return std::nullopt;
+    return YamlCodec<T>::Read(node, path);
+  }
+  static Json Write(const std::optional<T>& value) {
+    return value ? YamlCodec<T>::Write(*value) : Json(nullptr);
+  }
+};
+
+// Throws unless `node` is a sequence (of exactly `size` items when given).
+void RequireSequence(const YAML::Node& node, const YamlPath& path,
+                     std::optional<std::size_t> size = std::nullopt);
+
+template <typename T>
+struct YamlCodec<std::vector<T>> {
+  static std::vector<T> Read(const YAML::Node& node, const YamlPath& path) {
+    RequireSequence(node, path);
+    std::vector<T> values;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      values.push_back(YamlCodec<T>::Read(node[i], path.Item(i)));
+    }
+    return values;
+  }
+  static Json Write(const std::vector<T>& values) {
+    Json list = Json::array();
+    for (const auto& value : values) list.push_back(YamlCodec<T>::Write(value));
+    return list;
+  }
+};
+
+template <typename T, std::size_t N>
+struct YamlCodec<std::array<T, N>> {
+  static std::array<T, N> Read(const YAML::Node& node, const YamlPath& path) {
+    RequireSequence(node, path, N);
+    std::array<T, N> values{};
+    for (std::size_t i = 0; i < N; ++i) values[i] = YamlCodec<T>::Read(node[i], path.Item(i));
+    return values;
+  }
+  static Json Write(const std::array<T, N>& values) {
+    Json list = Json::array();
+    for (const auto& value : values) list.push_back(YamlCodec<T>::Write(value));
+    return list;
+  }
+};
+
+// The fields of a config struct T: each key reads into and writes from T.
+template <typename T>
+class FieldTable {
+ public:
+  using Reader = std::function<void(const YAML::Node&, const YamlPath&, T&)>;
+  using Writer = std::function<Json(const T&)>;
+
+  // A member converted by YamlCodec<M>.
+  template <typename M>
+  FieldTable& Add(std::string key, M T::*member) {
+    return AddCustom(
+        std::move(key),
+        [member](const YAML::Node& node, const YamlPath& path, T& out) {
+          out.*member = YamlCodec<M>::Read(node, path);
+        },
+        [member](const T& value) { return YamlCodec<M>::Write(value.*member); });
+  }
+
+  // A nested section read by its own table (only the keys given override).
+  template <typename M>
+  FieldTable& AddSection(std::string key, M T::*member, FieldTable<M> table) {
+    return AddCustom(
+        std::move(key),
+        [member, table](const YAML::Node& node, const YamlPath& path, T& out) {
+          table.Read(node, path, out.*member);
+        },
+        [member, table](const T& value) { return table.Write(value.*member); });
+  }
+
+  // A key with its own conversion (a fixed tag, a value stored elsewhere, ...). An empty
+  // `write` makes a read-only key: accepted and checked, but not written back.
+  FieldTable& AddCustom(std::string key, Reader read, Writer write) {
+    fields_.push_back({std::move(key), std::move(read), std::move(write)});
+    return *this;
+  }
+
+  // The valid keys, in table order.
+  std::vector<std::string> Keys() const {
+    std::vector<std::string> keys;
+    for (const auto& field : fields_) keys.push_back(field.key);
+    return keys;
+  }
+
+  // Reads the mapping `node` (null = empty) into `out`. Every key must be a field or one of
+  // `handled_elsewhere` (read by the caller, listed among the valid keys in messages).
+  void Read(const YAML::Node& node, const YamlPath& path, T& out,
+            const std::vector<std::string>& handled_elsewhere = {}) const {
+    if (node.IsNull() || !node.IsDefined()) return;
+    if (!node.IsMap()) path.Fail("expected a mapping of keys, got " + DescribeYaml(node));
+    std::vector<std::string> seen;
+    for (const auto& entry : node) {
+      const std::string key = KeyOf(entry.first, path);
+      const YamlPath child = path.Child(key);
+      if (std::find(seen.begin(), seen.end(), key) != seen.end()) child.Fail("given twice");
+      seen.push_back(key);
+      if (std::find(handled_elsewhere.begin(), handled_elsewhere.end(), key) !=
+          handled_elsewhere.end()) {
+        continue;
+      }
+      const Field* field = Find(key);
+      if (field == nullptr) {
+        std::vector<std::string> valid = handled_elsewhere;
+        for (const auto& name : Keys()) valid.push_back(name);
+        child.Fail("unknown key; valid keys: " + JoinNames(valid));
+      }
+      field->read(entry.second, child, out);
+    }
+  }
+
+  // Every field of `value` as a JSON object, in table order (read-only keys left out).
+  Json Write(const T& value) const {
+    Json object = Json::object();
+    for (const auto& field : fields_) {
+      if (field.write) object[field.key] = field.write(value);
+    }
+    return object;
+  }
+
+ private:
+  struct Field {
+    std::string key;
+    Reader read;
+    Writer write;
+  };
+
+  static std::string KeyOf(const YAML::Node& key, const YamlPath& path) {
+    if (!key.IsScalar()) path.Fail("keys must be plain names, got " + DescribeYaml(key));
+    return key.Scalar();
+  }
+
+  const Field* Find(std::string_view key) const {
+    for (const auto& field : fields_) {
+      if (field.key == key) return &field;
+    }
+    return nullptr;
+  }
+
+  std::vector<Field> fields_;
+};
+
+// JSON -> YAML (strings stay strings, numbers keep their shortest exact text).
+YAML::Node JsonToYaml(const Json& value);
+// Block-style YAML text of a JSON object (lists of scalars in flow style).
+std::string JsonToYamlText(const Json& value);
+
+}  // namespace fullcycle::lib

@@ -1,0 +1,8 @@
+# Tests of attacks/: the conformance suite on every decorator, then each attack's own checks.
+fullcycle_add_test(sampling_test sampling_test.cc LIBS fullcycle_attacks)
+fullcycle_add_test(reward_capping_test reward_capping_test.cc LIBS fullcycle_attacks)
+fullcycle_add_test(lane_obstacles_test lane_obstacles_test.cc LIBS fullcycle_attacks)
+fullcycle_add_test(observation_attack_test observation_attack_test.cc LIBS fullcycle_attacks)
+# The `attacks:` config section and the runner with attacks; FullCycle end to end.
+fullcycle_add_test(attack_config_test attack_config_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(fullcycle_e2e_test fullcycle_e2e_test.cc LIBS fullcycle_lib)

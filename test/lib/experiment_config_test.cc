@@ -1,0 +1,105 @@
+// Experiment configs: includes, --set overrides, strict errors naming file and key path.
+#include "lib/experiment_config.h"
+
+#include <catch2/catch.hpp>
+#include <fstream>
+
+#include "test/lib/temp_dir.h"
+
+namespace fullcycle::lib {
+namespace {
+
+void Write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+std::string ErrorOf(const std::string& file, const std::vector<std::string>& overrides = {}) {
+  try {
+    LoadExperimentConfig(file, overrides);
+  } catch (const ConfigError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST_CASE("the shipped configs load and follow Table 1", "[config]") {
+  for (const char* name : {"dqn.yaml", "ddqn.yaml", "dueling.yaml", "smoke.yaml"}) {
+    INFO(name);
+    const ExperimentConfig c =
+        LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/" + name);
+    CHECK(c.env.config.lanes_count == 5);
+    CHECK(c.env.config.vehicles_count == 19);
+    CHECK(c.env.config.simulation_frequency == 10);
+    CHECK(c.agent.gamma == 0.9);
+    CHECK(c.agent.lr == 0.001);
+    CHECK(c.agent.batch_size == 20);
+  }
+  const ExperimentConfig ddqn =
+      LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/ddqn.yaml");
+  CHECK(ddqn.name == "ddqn");
+  CHECK(ddqn.agent.algorithm == agents::Algorithm::kDoubleDqn);
+  CHECK(ddqn.agent.updates == 200000);
+}
+
+TEST_CASE("defaults: includes merge base first; --set overrides last", "[config]") {
+  testing::TempDir dir;
+  Write(dir.File("base.yaml"),
+        "seed: 3\nenv:\n  lanes_count: 3\n  vehicles_count: 7\nagent:\n  lr: 0.01\n");
+  Write(dir.File("run.yaml"), "defaults: base.yaml\nenv:\n  lanes_count: 4\n");
+  const ExperimentConfig c =
+      LoadExperimentConfig(dir.File("run.yaml"), {"agent.lr=5e-4", "env.observation.clip=false"});
+  CHECK(c.seed == 3);
+  CHECK(c.env.config.lanes_count == 4);     // own key wins over the base
+  CHECK(c.env.config.vehicles_count == 7);  // merged, not replaced
+  CHECK(c.agent.lr == 5e-4);
+  CHECK_FALSE(c.env.config.observation.clip);
+  CHECK(c.name == "run");
+}
+
+TEST_CASE("bad input names the file, the key path and the allowed values", "[config]") {
+  testing::TempDir dir;
+  const std::string file = dir.File("bad.yaml");
+  Write(file, "agent:\n  lrr: 0.1\n");
+  std::string error = ErrorOf(file);
+  CHECK_THAT(error, Catch::Contains(file) && Catch::Contains("agent.lrr") &&
+                        Catch::Contains("valid keys") && Catch::Contains("lr"));
+  Write(file, "agent:\n  algorithm: ppo\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("agent.algorithm") &&
+                                Catch::Contains("dqn | double_dqn | dueling_dqn"));
+  Write(file, "agent:\n  lr: -1\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("agent.lr"));
+  Write(file, "agent:\n  batch_size: many\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("agent.batch_size"));
+  Write(file, "trainer: {}\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("trainer") && Catch::Contains("valid sections"));
+  Write(file, "run:\n  success_rule: always\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("run.success_rule") && Catch::Contains("clear_road"));
+  Write(file, "env:\n  lanes_count: 0\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("env.lanes_count"));
+  Write(file, "defaults: missing.yaml\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("missing.yaml"));
+  Write(file, "defaults: bad.yaml\n");
+  CHECK_THAT(ErrorOf(file), Catch::Contains("cycle"));
+  Write(file, "seed: 1\n");
+  CHECK_THAT(ErrorOf(file, {"agent.lr"}), Catch::Contains("key.path=value"));
+  CHECK_THAT(ErrorOf(file, {"seed.x=1"}), Catch::Contains("not a section"));
+  CHECK_THAT(ErrorOf(dir.File("absent.yaml")), Catch::Contains("no such file"));
+}
+
+TEST_CASE("a bare file name is found among the shipped configs", "[config]") {
+  const auto path = ResolveConfigPath("dqn.yaml", "");
+  CHECK(path.filename() == "dqn.yaml");
+  CHECK_THROWS_AS(ResolveConfigPath("nonexistent.yaml", ""), ConfigError);
+}
+
+TEST_CASE("the resolved config loads back to the same config", "[config]") {
+  testing::TempDir dir;
+  const ExperimentConfig c = LoadExperimentConfig(
+      std::string(FULLCYCLE_CONFIGS_DIR) + "/dueling.yaml", {"agent.tau=0.05", "seed=9"});
+  Write(dir.File("resolved.yaml"), JsonToYamlText(ExperimentToJson(c)));
+  const ExperimentConfig back = LoadExperimentConfig(dir.File("resolved.yaml"));
+  CHECK(DumpJson(ExperimentToJson(back)) == DumpJson(ExperimentToJson(c)));
+  CHECK(back.seed == 9);
+  CHECK(back.agent.tau == 0.05);
+}
+
+}  // namespace
+}  // namespace fullcycle::lib

@@ -1,0 +1,60 @@
+// fullcycle-train end to end: a smoke run from a bare config name, and bad input (exit code 2,
+// one line naming the file and key, nothing written).
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+
+#include "run_binary.h"
+#include "temp_dir.h"
+
+namespace fullcycle::lib {
+namespace {
+
+using Catch::Matchers::Contains;
+
+constexpr const char* kTrainBinary = FULLCYCLE_TRAIN_BINARY;
+
+TEST_CASE("fullcycle-train runs a shipped config found by its bare name", "[train][cli]") {
+  testing::TempDir dir;
+  const std::string out = dir.File("run");
+  const testing::RunResult r = testing::RunBinary(
+      kTrainBinary, dir, {"--config", "smoke.yaml", "--set", "agent.updates=60", "--out", out});
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  CHECK_THAT(r.out, Contains("ALP") && Contains("SR"));
+  for (const char* file : {"config.yaml", "episodes.csv", "summary.csv", "train.log", "model.pt"}) {
+    CHECK(std::filesystem::exists(out + "/" + file));
+  }
+  // A finished run is not overwritten without --force.
+  const testing::RunResult again = testing::RunBinary(
+      kTrainBinary, dir, {"--config", "smoke.yaml", "--set", "agent.updates=60", "--out", out});
+  CHECK(again.exit_code == 2);
+  CHECK_THAT(again.err, Contains("--force"));
+}
+
+TEST_CASE("fullcycle-train rejects bad input with exit code 2 and writes nothing", "[train][cli]") {
+  testing::TempDir dir;
+  const std::string out = dir.File("run");
+  struct Case {
+    std::vector<std::string> args;
+    std::string expected;
+  };
+  const std::vector<Case> cases = {
+      {{"--config", "smoke.yaml", "--set", "agent.lrr=1"}, "agent.lrr"},
+      {{"--config", "smoke.yaml", "--set", "env.lanes_count=0"}, "env.lanes_count"},
+      {{"--config", "smoke.yaml", "--set", "agent.algorithm=ppo"}, "dqn | double_dqn"},
+      {{"--config", "no_such_config.yaml"}, "no_such_config.yaml"},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args = c.args;
+    args.insert(args.end(), {"--out", out});
+    const testing::RunResult r = testing::RunBinary(kTrainBinary, dir, args);
+    INFO(r.err);
+    CHECK(r.exit_code == 2);
+    CHECK_THAT(r.err, Contains(c.expected));
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+}
+
+}  // namespace
+}  // namespace fullcycle::lib
