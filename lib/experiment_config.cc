@@ -148,7 +148,13 @@ fs::path ResolveConfigPath(const std::string& name, const fs::path& exe) {
       if (!dir.empty()) dirs.emplace_back(dir);
     }
   }
-  if (!exe.empty()) dirs.push_back(exe.parent_path() / ".." / "share" / "fullcycle" / "configs");
+  if (!exe.empty()) {
+    // The installed configs next to the running binary, wherever it was called from.
+    std::error_code error;
+    const fs::path self = fs::read_symlink("/proc/self/exe", error);
+    const fs::path bin_dir = (error ? exe : self).parent_path();
+    dirs.push_back(bin_dir / ".." / "share" / "fullcycle" / "configs");
+  }
 #ifdef FULLCYCLE_SOURCE_CONFIGS_DIR
   dirs.emplace_back(FULLCYCLE_SOURCE_CONFIGS_DIR);
 #endif

@@ -1,7 +1,6 @@
 // The training runner end to end: outputs, determinism, overwrite protection, learning.
 #include "lib/runner.h"
 
-#include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,6 +8,7 @@
 #include "agents/checkpoint.h"
 #include "env/highway_env.h"
 #include "lib/evaluate.h"
+#include "test/agents/torch_catch.h"
 #include "test/lib/temp_dir.h"
 
 namespace fullcycle::lib {
