@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "env/config.h"
+#include "lib/attack_config_yaml.h"
 #include "lib/env_config_yaml.h"
 #include "lib/replay.h"
 #include "lib/trajectory_file.h"
@@ -86,6 +87,7 @@ void Run(const Options& options) {
   spec.steps = options.steps.value_or(lib::StepsToTruncation(spec.env.config));
   spec.continue_after_done = options.continue_after_done;
   spec.actions = ParseActions(options.actions);
+  if (!options.config_file.empty()) spec.attacks = lib::LoadAttacksSection(options.config_file);
   lib::ValidateReplaySpec(spec);
 
   lib::TrajectoryWriter writer(options.out);

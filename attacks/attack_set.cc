@@ -1,6 +1,8 @@
 // The name -> factory table of the attacks.
 #include "attacks/attack_set.h"
 
+#include <algorithm>
+
 #include <array>
 
 #include "agents/weight_init.h"
@@ -86,6 +88,13 @@ std::vector<EnvWrapper> BuildEnvWrappers(const std::vector<AttackConfig>& attack
       wrappers.push_back(factory.wrap(attacks[i], AttackSeed(run_seed, i)));
   }
   return wrappers;
+}
+
+bool StoresPerturbedObservations(const std::vector<AttackConfig>& attacks) {
+  return std::any_of(attacks.begin(), attacks.end(), [](const AttackConfig& attack) {
+    const auto* observation = std::get_if<ObservationAttackConfig>(&attack.options);
+    return observation != nullptr && observation->store_perturbed;
+  });
 }
 
 ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,

@@ -33,6 +33,9 @@ bool MakeDefaultAttack(const std::string& type, AttackConfig& out);
 using EnvWrapper = std::function<std::unique_ptr<env::Env>(std::unique_ptr<env::Env>)>;
 using ObservationHook = std::function<void(agents::Learner&, std::span<float>)>;
 
+// Whether an observation attack of the list asks replay to store perturbed observations.
+bool StoresPerturbedObservations(const std::vector<AttackConfig>& attacks);
+
 // The stream of the attack at `index` of the list: DeriveSeed(run_seed, kAttackStreamBase + i).
 inline constexpr std::uint64_t kAttackStreamBase = 0x61740000;  // "at"
 std::uint64_t AttackSeed(std::uint64_t run_seed, std::size_t index);

@@ -37,6 +37,9 @@ struct ObservationAttackConfig {
   double probability = 1.0;       // [-] chance that a step is attacked
   int pgd_steps = 10;             // [iterations] of pgd
   double pgd_step_size = 0.0125;  // [normalised obs units] per pgd iteration
+  // Replay stores the perturbed observations (s and s' as the agent saw them) instead of the
+  // clean ones (the paper's and the authors' choice, the default).
+  bool store_perturbed = false;
 };
 
 // Throws std::invalid_argument naming `where` for a bad field.

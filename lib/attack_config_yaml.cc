@@ -1,6 +1,8 @@
 // Field tables of the three attack types and the list reader.
 #include "lib/attack_config_yaml.h"
 
+#include "lib/experiment_config.h"
+
 #include <array>
 #include <stdexcept>
 #include <utility>
@@ -76,7 +78,8 @@ FieldTable<ObservationAttackConfig> MakeObservationTable() {
       .Add("features", &C::features)
       .Add("probability", &C::probability)
       .Add("pgd_steps", &C::pgd_steps)
-      .Add("pgd_step_size", &C::pgd_step_size);
+      .Add("pgd_step_size", &C::pgd_step_size)
+      .Add("store_perturbed", &C::store_perturbed);
   return table;
 }
 
@@ -146,6 +149,12 @@ AttackConfig ReadEntry(const YAML::Node& node, const YamlPath& path) {
 }
 
 }  // namespace
+
+std::vector<AttackConfig> LoadAttacksSection(const std::string& file) {
+  const YAML::Node root = LoadMergedYaml(file);
+  const YAML::Node section = root["attacks"];
+  return ReadAttacksSection(section.IsDefined() ? section : YAML::Node(), file);
+}
 
 std::vector<AttackConfig> ReadAttacksSection(const YAML::Node& section, const std::string& file) {
   std::vector<AttackConfig> list;

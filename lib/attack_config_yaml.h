@@ -18,6 +18,9 @@ namespace fullcycle::lib {
 std::vector<attacks::AttackConfig> ReadAttacksSection(const YAML::Node& section,
                                                       const std::string& file);
 
+// The `attacks:` list of a config file, its `defaults:` includes merged in (none if absent).
+std::vector<attacks::AttackConfig> LoadAttacksSection(const std::string& file);
+
 // Every entry with every field, `type` first: what ReadAttacksSection reads back.
 Json AttacksToJson(const std::vector<attacks::AttackConfig>& list);
 

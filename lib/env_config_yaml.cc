@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <fstream>
 
+#include "lib/experiment_config.h"
+
 namespace fullcycle::lib {
 
 // Observation features by their highway-env names.
@@ -183,6 +185,8 @@ EnvSection LoadEnvSection(const std::string& file,
     throw ConfigError(file + ": expected a mapping with an `env:` section, got " +
                       DescribeYaml(root));
   }
+  // An experiment config may take its env from included files (`defaults:` / `base:`).
+  if (root["defaults"] || root["base"]) root = LoadMergedYaml(file);
   if (!root[kEnvKey]) {
     std::vector<std::string> keys;
     for (const auto& entry : root) keys.push_back(entry.first.Scalar());

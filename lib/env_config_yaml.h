@@ -30,8 +30,9 @@ const FieldTable<env::HighwayConfig>& EnvFieldTable();
 EnvSection ReadEnvSection(const YAML::Node& section, const std::string& file,
                           const std::optional<std::string>& preset_override = std::nullopt);
 
-// Loads a YAML (or JSON) file and reads its top-level `env:` section; other top-level sections
-// belong to other tools and are left alone. Throws ConfigError for a missing or unreadable
+// Loads a YAML (or JSON) file (with its `defaults:` includes, as experiment configs have) and
+// reads its top-level `env:` section; other top-level sections belong to other tools and are
+// left alone. Throws ConfigError for a missing or unreadable
 // file, a syntax error, a missing `env:` section or a bad value.
 EnvSection LoadEnvSection(const std::string& file,
                           const std::optional<std::string>& preset_override = std::nullopt);

@@ -1,10 +1,13 @@
 // Replay of a seeded action sequence: resets, steps and episode ends as highway-env's recorder.
 #include "lib/replay.h"
 
+#include <memory>
 #include <optional>
+#include <variant>
 
 #include "env/highway_env.h"
 #include "env/types.h"
+#include "lib/attack_config_yaml.h"
 
 namespace fullcycle::lib {
 namespace {
@@ -42,6 +45,13 @@ std::string ActionList() {
 }
 
 void ValidateReplaySpec(const ReplaySpec& spec) {
+  for (std::size_t i = 0; i < spec.attacks.size(); ++i) {
+    if (std::holds_alternative<attacks::ObservationAttackConfig>(spec.attacks[i].options)) {
+      throw ReplayError("attacks[" + std::to_string(i) +
+                        "]: an observation attack needs an agent; a replay of fixed actions "
+                        "takes only env attacks (reward, action)");
+    }
+  }
   if (spec.episodes < 1) {
     throw ReplayError("episodes must be >= 1, got " + std::to_string(spec.episodes));
   }
@@ -63,13 +73,18 @@ void ValidateReplaySpec(const ReplaySpec& spec) {
 
 void Replay(const ReplaySpec& spec, const RecordSink& sink) {
   ValidateReplaySpec(spec);
-  env::HighwayEnv env(spec.env.config);
+  std::unique_ptr<env::Env> wrapped = std::make_unique<env::HighwayEnv>(spec.env.config);
+  for (const auto& wrap : attacks::BuildEnvWrappers(spec.attacks, spec.seed)) {
+    wrapped = wrap(std::move(wrapped));
+  }
+  env::Env& env = *wrapped;
+  const env::HighwayEnv& sim = *env.highway();  // the vehicles the records show
   std::size_t next_action = 0;
   for (int episode = 0; episode < spec.episodes; ++episode) {
     const bool seeded = episode == 0;
     const env::ResetResult reset =
         env.Reset(seeded ? std::optional<std::uint64_t>(spec.seed) : std::nullopt);
-    sink(MakeResetRecord(env, reset, episode, seeded));
+    sink(MakeResetRecord(sim, reset, episode, seeded));
     for (int t = 1; t <= spec.steps; ++t) {
       if (next_action == spec.actions.size()) {
         throw ReplayError("too few actions: " + std::to_string(spec.actions.size()) +
@@ -79,7 +94,7 @@ void Replay(const ReplaySpec& spec, const RecordSink& sink) {
       }
       const int action = spec.actions[next_action++];
       const env::StepResult step = env.Step(action);
-      sink(MakeStepRecord(env, step, episode, t, action));
+      sink(MakeStepRecord(sim, step, episode, t, action));
       if ((step.terminated || step.truncated) && !spec.continue_after_done) break;
     }
   }
@@ -92,10 +107,12 @@ std::vector<TrajectoryRecord> Replay(const ReplaySpec& spec) {
 }
 
 Json ReplaySpecToJson(const ReplaySpec& spec) {
-  return {{"preset", spec.env.preset}, {"env", EnvConfigToJson(spec.env.config)},
-          {"seed", spec.seed},         {"episodes", spec.episodes},
-          {"steps", spec.steps},       {"continue_after_done", spec.continue_after_done},
-          {"actions", spec.actions}};
+  Json replay = {{"preset", spec.env.preset}, {"env", EnvConfigToJson(spec.env.config)},
+                 {"seed", spec.seed},         {"episodes", spec.episodes},
+                 {"steps", spec.steps},       {"continue_after_done", spec.continue_after_done},
+                 {"actions", spec.actions}};
+  if (!spec.attacks.empty()) replay["attacks"] = AttacksToJson(spec.attacks);
+  return replay;
 }
 
 ReplaySpec ReplaySpecFromJson(const Json& replay, const std::string& file) {
@@ -111,6 +128,9 @@ ReplaySpec ReplaySpecFromJson(const Json& replay, const std::string& file) {
   spec.steps = ReadReplayField<int>(replay, path, "steps");
   spec.continue_after_done = ReadReplayField<bool>(replay, path, "continue_after_done");
   spec.actions = ReadReplayField<std::vector<int>>(replay, path, "actions");
+  if (const auto attacks_it = replay.find("attacks"); attacks_it != replay.end()) {
+    spec.attacks = ReadAttacksSection(JsonToYaml(*attacks_it), file);
+  }
   try {
     ValidateReplaySpec(spec);
   } catch (const ReplayError& error) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "env/config.h"
+#include "attacks/attack_set.h"
 #include "env/types.h"
 #include "lib/env_config_yaml.h"
 #include "lib/json_text.h"
@@ -31,6 +32,10 @@ struct ReplaySpec {
   int steps = 40;                    // env steps per episode at most
   bool continue_after_done = false;  // run every episode to `steps` even after done
   std::vector<int> actions;          // consumed in order across episodes
+  // Env decorators (reward capping, lane obstacles) over the simulator, in list order, seeded
+  // from `seed`; observation attacks need an agent and are rejected. Empty for highway-env's
+  // own recordings.
+  std::vector<attacks::AttackConfig> attacks;
 };
 
 // highway-env's DiscreteMetaAction names, by action id.

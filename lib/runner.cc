@@ -189,6 +189,10 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
   env::ResetResult reset = env->Reset(config.seed);
   std::vector<float> obs = std::move(reset.obs);
   std::vector<float> acting_obs(obs.size());
+  // With store_perturbed, s' is perturbed right after the step, stored, and acted on next.
+  const bool store_perturbed = perturb && attacks::StoresPerturbedObservations(config.attacks);
+  std::vector<float> next_acting_obs;
+  bool next_acting_ready = false;
   int target_lane = reset.info.target_lane;
   std::int64_t steps = 0;
   while (learner.updates_done() < updates_total) {
@@ -196,12 +200,25 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
       throw std::runtime_error("stopped after " + std::to_string(steps) +
                                " env steps without finishing the update budget (run.max_env_steps)");
     }
-    acting_obs = obs;
-    if (perturb) perturb(learner, acting_obs);
+    if (next_acting_ready) {
+      acting_obs.swap(next_acting_obs);
+      next_acting_ready = false;
+    } else {
+      acting_obs = obs;
+      if (perturb) perturb(learner, acting_obs);
+    }
     const int action = learner.Act(acting_obs.data(), true);
     env::StepResult result = env->Step(action);
     ++steps;
-    learner.Observe({obs.data(), action, static_cast<float>(result.reward), result.obs.data(),
+    const float* stored_obs = obs.data();
+    const float* stored_next_obs = result.obs.data();
+    if (store_perturbed) {
+      next_acting_obs = result.obs;
+      perturb(learner, next_acting_obs);
+      stored_obs = acting_obs.data();
+      stored_next_obs = next_acting_obs.data();
+    }
+    learner.Observe({stored_obs, action, static_cast<float>(result.reward), stored_next_obs,
                      result.terminated});
 
     StepSample sample;
@@ -236,6 +253,7 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
       target_lane = reset.info.target_lane;
     } else {
       obs = std::move(result.obs);
+      next_acting_ready = store_perturbed;
     }
     progress.Update(learner.updates_done(), updates_total, Status(metrics.Metrics()));
   }

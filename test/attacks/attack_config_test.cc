@@ -108,6 +108,23 @@ TEST_CASE("attacks that change nothing leave the run byte-identical", "[attacks]
   CHECK(episodes == EpisodesWithoutWallClock(dir.File("null")));
 }
 
+TEST_CASE("store_perturbed: replay gets what the agent saw", "[attacks][runner]") {
+  testing::TempDir dir;
+  const std::string smoke = std::string(FULLCYCLE_CONFIGS_DIR) + "/smoke.yaml";
+  const std::string updates = "agent.updates=300";
+  auto run = [&](const std::string& name, const std::string& attack) {
+    RunTraining(LoadExperimentConfig(smoke, {updates, "attacks=[" + attack + "]"}),
+                Quiet(dir.File(name)));
+    return EpisodesWithoutWallClock(dir.File(name));
+  };
+  // A zero perturbation stored or not: the same run (the bookkeeping itself changes nothing).
+  const std::string zero_clean = run("zero_clean", "{type: observation, eps: 0}");
+  CHECK(zero_clean == run("zero_stored", "{type: observation, eps: 0, store_perturbed: true}"));
+  // A real perturbation: storing it changes what is learned, hence the run.
+  const std::string clean = run("clean", "{type: observation, eps: 0.2}");
+  CHECK(clean != run("stored", "{type: observation, eps: 0.2, store_perturbed: true}"));
+}
+
 TEST_CASE("under reward capping episodes.csv keeps the clean return", "[attacks][runner]") {
   testing::TempDir dir;
   const ExperimentConfig config =

@@ -169,6 +169,37 @@ TEST_CASE("fullcycle-sim rejects bad input with exit code 2 and one line", "[sim
   }
 }
 
+TEST_CASE("fullcycle-sim takes experiment configs: includes and env attacks", "[sim]") {
+  testing::TempDir dir;
+  const std::string configs = FULLCYCLE_CONFIGS_DIR;
+  const std::vector<std::string> run = {"--seed", "3", "--actions", "1,1,1,1,1", "--steps", "5"};
+  auto replay = [&](const std::string& config, const std::string& out) {
+    std::vector<std::string> args = {"--config", configs + "/" + config, "--out", dir.File(out)};
+    args.insert(args.end(), run.begin(), run.end());
+    const RunResult r = RunSim(dir, args);
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    return ReadTrajectoryFile(dir.File(out));
+  };
+  // dqn.yaml takes its env from defaults.yaml: the paper road.
+  const TrajectoryFile plain = replay("dqn.yaml", "plain.jsonl");
+  CHECK(plain.replay.env.config.lanes_count == 5);
+  CHECK(plain.replay.env.config.vehicles_count == 19);
+  CHECK(plain.replay.attacks.empty());
+  CHECK(plain.records.front().others.size() == 19);
+  // dqn_action.yaml adds lane obstacles: stationary vehicles beyond the 19 cars.
+  const TrajectoryFile action = replay("dqn_action.yaml", "action.jsonl");
+  CHECK(action.replay.attacks.size() == 1);
+  const auto& others = action.records.back().others;
+  REQUIRE(others.size() > 19);
+  for (std::size_t i = 19; i < others.size(); ++i) CHECK(others[i].speed == 0.0);
+  // The observation attack needs an agent.
+  const RunResult r = RunSim(dir, {"--config", configs + "/dqn_observation.yaml", "--seed", "1",
+                                   "--actions", "1", "--out", dir.File("obs.jsonl")});
+  CHECK(r.exit_code == 2);
+  CHECK_THAT(r.err, Contains("observation attack"));
+}
+
 TEST_CASE("fullcycle-sim --help explains the flags", "[sim]") {
   const testing::TempDir dir;
   const RunResult run = RunSim(dir, {"--help"});
