@@ -133,7 +133,7 @@ struct AgentConfig {
   double max_grad_norm = 0.0;           // clip the global L2 grad norm to this; 0 = off
   TargetUpdateKind target_update = TargetUpdateKind::kHard;  // hard copy or Polyak average
   std::int64_t target_update_every = 500;  // period (updates); checked before counting: update 0
-  double tau = 0.01;                // soft-update weight of the online net (authors' DDQN: 0.1)
+  double tau = 0.01;                 // soft-update weight of the online net (authors' DDQN: 0.1)
   bool bootstrap_terminals = false;  // true: no done mask in the target (authors' code)
   ExplorationConfig epsilon;
 };

@@ -7,8 +7,9 @@
 
 int main(int argc, char** argv) {
   fullcycle::lib::ConfigureCompute(argc, argv);
-  CLI::App app{"FullCycle benchmarks. Run one thread per process; compare ratios, not absolute "
-               "times, on shared machines."};
+  CLI::App app{
+      "FullCycle benchmarks. Run one thread per process; compare ratios, not absolute "
+      "times, on shared machines."};
   app.require_subcommand(1);
   fullcycle::apps::AddSimBenchCommand(app);
   fullcycle::apps::AddTrainBenchCommand(app);

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "lib/compute_setup.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
-#include "lib/compute_setup.h"
 
 namespace {
 
@@ -52,18 +52,19 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
   fullcycle::lib::RunOptions options;
-  options.out_dir = out.empty() ? fullcycle::lib::DefaultRunDir(config) : std::filesystem::path(out);
+  options.out_dir =
+      out.empty() ? fullcycle::lib::DefaultRunDir(config) : std::filesystem::path(out);
   options.force = force;
   options.quiet = quiet;
   try {
     const auto outcome = fullcycle::lib::RunTraining(config, options);
     const auto& m = outcome.metrics;
-    std::printf("%s: ALP %.2f  FSE %s  ASP %.2f m/s  RR %.2f%%  SR %.2f%%  (%lld episodes, %lld "
-                "updates, %.1f s) -> %s\n",
-                config.name.c_str(), m.alp, m.fse ? std::to_string(*m.fse).c_str() : "-", m.asp,
-                m.rr, m.sr, static_cast<long long>(m.episodes),
-                static_cast<long long>(outcome.updates), outcome.wall_seconds,
-                options.out_dir.string().c_str());
+    std::printf(
+        "%s: ALP %.2f  FSE %s  ASP %.2f m/s  RR %.2f%%  SR %.2f%%  (%lld episodes, %lld "
+        "updates, %.1f s) -> %s\n",
+        config.name.c_str(), m.alp, m.fse ? std::to_string(*m.fse).c_str() : "-", m.asp, m.rr, m.sr,
+        static_cast<long long>(m.episodes), static_cast<long long>(outcome.updates),
+        outcome.wall_seconds, options.out_dir.string().c_str());
   } catch (const fullcycle::lib::RunDirError& error) {
     std::fprintf(stderr, "fullcycle-train: %s\n", error.what());
     return kExitBadInput;

@@ -2,7 +2,6 @@
 #include "attacks/attack_set.h"
 
 #include <algorithm>
-
 #include <array>
 
 #include "agents/weight_init.h"

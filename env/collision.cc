@@ -25,7 +25,8 @@ struct Rectangle {
 Rectangle Corners(const Vehicle& v) {
   constexpr double kHalfL = kVehicleLength / 2;
   constexpr double kHalfW = kVehicleWidth / 2;
-  const Point local[4] = {{-kHalfL, -kHalfW}, {-kHalfL, kHalfW}, {kHalfL, kHalfW}, {kHalfL, -kHalfW}};
+  const Point local[4] = {
+      {-kHalfL, -kHalfW}, {-kHalfL, kHalfW}, {kHalfL, kHalfW}, {kHalfL, -kHalfW}};
   const double c = v.cos_h;
   const double s = v.sin_h;
   Rectangle r{};

@@ -25,40 +25,40 @@ struct ObservationConfig {
   int vehicles_count = 5;  // rows of the observation, the ego's row included
   std::vector<Feature> features = {Feature::kPresence, Feature::kX, Feature::kY, Feature::kVx,
                                    Feature::kVy};
-  bool normalize = true;    // map x, y, vx, vy to [-1, 1] with the automatic ranges
-  bool absolute = false;    // other rows in world coordinates instead of relative to the ego
-  bool see_behind = false;  // also observe vehicles more than 10 m behind the ego
-  bool clip = true;         // clip normalised values to [-1, 1]
+  bool normalize = true;         // map x, y, vx, vy to [-1, 1] with the automatic ranges
+  bool absolute = false;         // other rows in world coordinates instead of relative to the ego
+  bool see_behind = false;       // also observe vehicles more than 10 m behind the ego
+  bool clip = true;              // clip normalised values to [-1, 1]
   std::string order = "sorted";  // only "sorted" (by |dx| to the ego) is supported
 };
 
 // The simulation-relevant configuration of highway-v0 (defaults) and its presets.
 struct HighwayConfig {
-  int lanes_count = 4;               // number of parallel lanes
-  int vehicles_count = 50;           // traffic vehicles (the ego excluded)
-  int simulation_frequency = 15;     // [Hz] integration rate
-  int policy_frequency = 1;          // [Hz] decision rate
-  double duration = 40.0;            // [s] truncation time
-  double ego_spacing = 2.0;          // spacing factor of the ego spawn
-  double vehicles_density = 1.0;     // traffic spacing factor is 1 / density
+  int lanes_count = 4;                 // number of parallel lanes
+  int vehicles_count = 50;             // traffic vehicles (the ego excluded)
+  int simulation_frequency = 15;       // [Hz] integration rate
+  int policy_frequency = 1;            // [Hz] decision rate
+  double duration = 40.0;              // [s] truncation time
+  double ego_spacing = 2.0;            // spacing factor of the ego spawn
+  double vehicles_density = 1.0;       // traffic spacing factor is 1 / density
   std::optional<int> initial_lane_id;  // ego lane; empty = drawn at random
-  double collision_reward = -1.0;    // reward weight of a crash
-  double right_lane_reward = 0.1;    // reward weight of the (target) lane index
-  double high_speed_reward = 0.4;    // reward weight of the scaled forward speed
+  double collision_reward = -1.0;      // reward weight of a crash
+  double right_lane_reward = 0.1;      // reward weight of the (target) lane index
+  double high_speed_reward = 0.4;      // reward weight of the scaled forward speed
   std::array<double, 2> reward_speed_range = {20.0, 30.0};  // [m/s] speed mapped to [0, 1]
-  bool normalize_reward = true;      // affine rescale of the reward to [0, 1]
-  bool offroad_terminal = false;     // terminate when the ego leaves the road
-  bool traffic_collisions = true;    // false: only pairs with the ego collide (highway-fast-v0)
+  bool normalize_reward = true;    // affine rescale of the reward to [0, 1]
+  bool offroad_terminal = false;   // terminate when the ego leaves the road
+  bool traffic_collisions = true;  // false: only pairs with the ego collide (highway-fast-v0)
   ObservationConfig observation;
 
   // Constants of upstream highway-env that the FullCycle authors changed (reference §3.3).
-  double speed_limit = 30.0;          // [m/s] road speed limit
-  double ego_initial_speed = 25.0;    // [m/s] ego spawn speed
+  double speed_limit = 30.0;                                   // [m/s] road speed limit
+  double ego_initial_speed = 25.0;                             // [m/s] ego spawn speed
   std::vector<double> ego_target_speeds = {20.0, 25.0, 30.0};  // [m/s] MDPVehicle targets
-  double ego_speed_tau = 0.6;         // [s] ego speed controller time constant (KP_A = 1/tau)
-  double ego_braking_factor = 1.0;    // multiplies the ego's speed command when decelerating
+  double ego_speed_tau = 0.6;       // [s] ego speed controller time constant (KP_A = 1/tau)
+  double ego_braking_factor = 1.0;  // multiplies the ego's speed command when decelerating
   std::optional<double> traffic_spawn_speed;  // [m/s] fixed; empty = U(0.7, 0.8) * speed_limit
-  double spawn_spacing_base = 12.0;   // [m] base gap of create_random (gap = base + speed)
+  double spawn_spacing_base = 12.0;           // [m] base gap of create_random (gap = base + speed)
 
   int FramesPerStep() const { return simulation_frequency / policy_frequency; }
 };

@@ -11,17 +11,17 @@
 namespace fullcycle::env {
 
 // ControlledVehicle controller gains.
-inline constexpr double kTauHeading = 0.2;                  // [s]
-inline constexpr double kTauLateral = 0.6;                  // [s]
-inline constexpr double kKpHeading = 1.0 / kTauHeading;     // [1/s]
-inline constexpr double kKpLateral = 1.0 / kTauLateral;     // [1/s]
+inline constexpr double kTauHeading = 0.2;                            // [s]
+inline constexpr double kTauLateral = 0.6;                            // [s]
+inline constexpr double kKpHeading = 1.0 / kTauHeading;               // [1/s]
+inline constexpr double kKpLateral = 1.0 / kTauLateral;               // [1/s]
 inline constexpr double kMaxSteeringAngle = 3.141592653589793 / 3.0;  // [rad] np.pi / 3
 
 // The ego's (MDPVehicle) speed set and speed controller.
 struct EgoParams {
   std::vector<double> target_speeds = {20.0, 25.0, 30.0};  // [m/s]
-  double kp_a = 1.0 / 0.6;        // [1/s] 1 / TAU_ACC
-  double braking_factor = 1.0;    // multiplies a negative speed command
+  double kp_a = 1.0 / 0.6;                                 // [1/s] 1 / TAU_ACC
+  double braking_factor = 1.0;                             // multiplies a negative speed command
 };
 
 // MDPVehicle.speed_to_index: nearest target speed index (half to even), clipped.

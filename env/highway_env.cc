@@ -16,9 +16,9 @@
 namespace fullcycle::env {
 namespace {
 
-constexpr double kSpawnJitterLow = 0.9;   // create_random offset factor range
+constexpr double kSpawnJitterLow = 0.9;  // create_random offset factor range
 constexpr double kSpawnJitterHigh = 1.1;
-constexpr double kSpawnSpeedLow = 0.7;    // traffic spawn speed range, fraction of the limit
+constexpr double kSpawnSpeedLow = 0.7;  // traffic spawn speed range, fraction of the limit
 constexpr double kSpawnSpeedHigh = 0.8;
 constexpr double kSpawnDecay = -5.0 / 40.0;  // exp(-5/40 * lanes) of the spawn offset
 
@@ -55,8 +55,7 @@ double HighwayEnv::SpawnX(double speed, double spacing) {
   // Vehicle.create_random: ahead of the front-most vehicle on the road (any lane), by a
   // jittered offset.
   const double default_spacing = config_.spawn_spacing_base + 1.0 * speed;
-  const double offset =
-      spacing * default_spacing * std::exp(kSpawnDecay * road_.lanes_count);
+  const double offset = spacing * default_spacing * std::exp(kSpawnDecay * road_.lanes_count);
   double x0 = 3 * offset;
   if (!state_.vehicles.empty()) {
     x0 = state_.vehicles.front().x;
@@ -91,10 +90,9 @@ void HighwayEnv::SpawnVehicles() {
     Vehicle v;
     v.kind = VehicleKind::kIdm;
     v.lane = static_cast<int>(rng.Integers(road_.lanes_count));
-    v.speed = config_.traffic_spawn_speed
-                  ? *config_.traffic_spawn_speed
-                  : rng.Uniform(kSpawnSpeedLow * road_.speed_limit,
-                                kSpawnSpeedHigh * road_.speed_limit);
+    v.speed = config_.traffic_spawn_speed ? *config_.traffic_spawn_speed
+                                          : rng.Uniform(kSpawnSpeedLow * road_.speed_limit,
+                                                        kSpawnSpeedHigh * road_.speed_limit);
     v.x = SpawnX(v.speed, spacing);
     v.y = Road::LaneCenter(v.lane);
     v.lane = road_.ClosestLane(v.x, v.y, v.heading);
@@ -130,9 +128,14 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
     Vehicle& v = vehicles[static_cast<std::size_t>(i)];
     switch (v.kind) {
-      case VehicleKind::kEgo: EgoControl(v, ego_params_); break;
-      case VehicleKind::kIdm: IdmAct(vehicles, i, road_, lane_index_); break;
-      case VehicleKind::kStatic: break;
+      case VehicleKind::kEgo:
+        EgoControl(v, ego_params_);
+        break;
+      case VehicleKind::kIdm:
+        IdmAct(vehicles, i, road_, lane_index_);
+        break;
+      case VehicleKind::kStatic:
+        break;
     }
   }
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
@@ -180,10 +183,11 @@ RewardTerms HighwayEnv::ComputeRewardTerms() const {
   RewardTerms terms;
   terms.collision = ego.crashed ? 1.0 : 0.0;
   const int n = road_.lanes_count;
-  terms.right_lane = static_cast<double>(ego.target_lane) / static_cast<double>(n - 1 > 1 ? n - 1 : 1);
+  terms.right_lane =
+      static_cast<double>(ego.target_lane) / static_cast<double>(n - 1 > 1 ? n - 1 : 1);
   const double forward_speed = ego.speed * ego.cos_h;
-  const double scaled = Lmap(forward_speed, config_.reward_speed_range[0],
-                             config_.reward_speed_range[1], 0.0, 1.0);
+  const double scaled =
+      Lmap(forward_speed, config_.reward_speed_range[0], config_.reward_speed_range[1], 0.0, 1.0);
   terms.high_speed = Clip(scaled, 0.0, 1.0);
   terms.on_road = OnRoad(ego) ? 1.0 : 0.0;
   return terms;

@@ -103,8 +103,7 @@ void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const La
   const double own_acceleration =
       IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   ChangeLanePolicy(vehicles, self, free_acceleration, own_acceleration, road, lanes);
-  me.steering =
-      Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
+  me.steering = Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
   double acceleration = own_acceleration;
   if (me.lane != me.target_lane) {
     const Neighbours target = lanes.Find(vehicles, self, me.target_lane);

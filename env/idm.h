@@ -11,16 +11,16 @@
 namespace fullcycle::env {
 
 // IDMVehicle class constants.
-inline constexpr double kIdmAccMax = 6.0;            // [m/s^2] final clip of the command
-inline constexpr double kIdmComfortAccMax = 3.0;     // [m/s^2] a
-inline constexpr double kIdmComfortAccMin = -5.0;    // [m/s^2] b
+inline constexpr double kIdmAccMax = 6.0;          // [m/s^2] final clip of the command
+inline constexpr double kIdmComfortAccMax = 3.0;   // [m/s^2] a
+inline constexpr double kIdmComfortAccMin = -5.0;  // [m/s^2] b
 inline constexpr double kIdmDistanceWanted = 5.0 + kVehicleLength;  // [m] jam distance d0
-inline constexpr double kIdmTimeWanted = 1.5;        // [s] T
-inline constexpr double kIdmDeltaLow = 3.5;          // exponent range drawn at spawn
+inline constexpr double kIdmTimeWanted = 1.5;                       // [s] T
+inline constexpr double kIdmDeltaLow = 3.5;                         // exponent range drawn at spawn
 inline constexpr double kIdmDeltaHigh = 4.5;
-inline constexpr double kLaneChangeMinAccGain = 0.2;       // [m/s^2]
+inline constexpr double kLaneChangeMinAccGain = 0.2;         // [m/s^2]
 inline constexpr double kLaneChangeMaxBrakingImposed = 2.0;  // [m/s^2]
-inline constexpr double kLaneChangeDelay = 1.0;            // [s]
+inline constexpr double kLaneChangeDelay = 1.0;              // [s]
 
 // IDM acceleration of `ego` following `front` (either may be null), with the calling vehicle's
 // exponent `delta`.

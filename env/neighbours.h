@@ -52,11 +52,11 @@ class LaneIndex {
   // The first position in `lane`'s row whose x is >= s.
   int LowerBound(double s, int lane) const;
 
-  int capacity_ = 0;              // vehicles per lane row of members_
-  std::vector<int> counts_;       // vehicles on each lane
-  std::vector<int> members_;      // lane-major rows of vehicle indices, sorted by (x, index)
-  std::vector<double> member_x_;  // the x of each entry of members_
-  std::vector<char> has_ties_;    // per lane: two members share an x
+  int capacity_ = 0;               // vehicles per lane row of members_
+  std::vector<int> counts_;        // vehicles on each lane
+  std::vector<int> members_;       // lane-major rows of vehicle indices, sorted by (x, index)
+  std::vector<double> member_x_;   // the x of each entry of members_
+  std::vector<char> has_ties_;     // per lane: two members share an x
   std::vector<OwnLane> own_lane_;  // per vehicle
 };
 

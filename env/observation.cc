@@ -18,14 +18,22 @@ constexpr int kMaxRows = 64;  // bound on observed rows kept on the stack
 // `Vehicle.to_dict` value of a feature; positions and velocities relative to `origin` if set.
 double FeatureValue(const Vehicle& v, Feature feature, const Vehicle* origin) {
   switch (feature) {
-    case Feature::kPresence: return 1.0;
-    case Feature::kX: return origin ? v.x - origin->x : v.x;
-    case Feature::kY: return origin ? v.y - origin->y : v.y;
-    case Feature::kVx: return origin ? v.vx() - origin->vx() : v.vx();
-    case Feature::kVy: return origin ? v.vy() - origin->vy() : v.vy();
-    case Feature::kHeading: return v.heading;
-    case Feature::kCosH: return v.cos_h;
-    case Feature::kSinH: return v.sin_h;
+    case Feature::kPresence:
+      return 1.0;
+    case Feature::kX:
+      return origin ? v.x - origin->x : v.x;
+    case Feature::kY:
+      return origin ? v.y - origin->y : v.y;
+    case Feature::kVx:
+      return origin ? v.vx() - origin->vx() : v.vx();
+    case Feature::kVy:
+      return origin ? v.vy() - origin->vy() : v.vy();
+    case Feature::kHeading:
+      return v.heading;
+    case Feature::kCosH:
+      return v.cos_h;
+    case Feature::kSinH:
+      return v.sin_h;
   }
   return 0.0;
 }
@@ -33,14 +41,21 @@ double FeatureValue(const Vehicle& v, Feature feature, const Vehicle* origin) {
 // The automatic features_range of normalize_obs; false for features without one.
 bool FeatureRange(Feature feature, int lanes_count, double& lo, double& hi) {
   switch (feature) {
-    case Feature::kX: lo = -5.0 * kMaxSpeed; hi = 5.0 * kMaxSpeed; return true;
+    case Feature::kX:
+      lo = -5.0 * kMaxSpeed;
+      hi = 5.0 * kMaxSpeed;
+      return true;
     case Feature::kY:
       lo = -kLaneWidth * lanes_count;
       hi = kLaneWidth * lanes_count;
       return true;
     case Feature::kVx:
-    case Feature::kVy: lo = -2.0 * kMaxSpeed; hi = 2.0 * kMaxSpeed; return true;
-    default: return false;
+    case Feature::kVy:
+      lo = -2.0 * kMaxSpeed;
+      hi = 2.0 * kMaxSpeed;
+      return true;
+    default:
+      return false;
   }
 }
 
@@ -86,7 +101,9 @@ void ObserveKinematics(const std::vector<Vehicle>& vehicles, const ObservationCo
       continue;
     }
     const Vehicle& v =
-        row == 0 ? ego : vehicles[static_cast<std::size_t>(nearest[static_cast<std::size_t>(row - 1)].index)];
+        row == 0
+            ? ego
+            : vehicles[static_cast<std::size_t>(nearest[static_cast<std::size_t>(row - 1)].index)];
     for (int f = 0; f < n_features; ++f) {
       const Feature feature = config.features[static_cast<std::size_t>(f)];
       double value = FeatureValue(v, feature, row == 0 ? nullptr : origin);
@@ -104,12 +121,11 @@ void ObserveKinematics(const std::vector<Vehicle>& vehicles, const ObservationCo
 void KinematicsBounds(const ObservationConfig& config, float& low, float& high) {
   // Normalised, clipped columns lie in [-1, 1], as do presence, cos_h and sin_h; heading and
   // unnormalised positions and speeds are unbounded.
-  const bool bounded =
-      std::none_of(config.features.begin(), config.features.end(), [&](Feature f) {
-        const bool scaled = f == Feature::kX || f == Feature::kY || f == Feature::kVx ||
-                            f == Feature::kVy;
-        return f == Feature::kHeading || (scaled && !(config.normalize && config.clip));
-      });
+  const bool bounded = std::none_of(config.features.begin(), config.features.end(), [&](Feature f) {
+    const bool scaled =
+        f == Feature::kX || f == Feature::kY || f == Feature::kVx || f == Feature::kVy;
+    return f == Feature::kHeading || (scaled && !(config.normalize && config.clip));
+  });
   low = bounded ? -1.0f : -std::numeric_limits<float>::infinity();
   high = bounded ? 1.0f : std::numeric_limits<float>::infinity();
 }

@@ -3,8 +3,8 @@
 
 namespace fullcycle::env {
 
-inline constexpr double kLaneWidth = 4.0;        // [m] AbstractLane.DEFAULT_WIDTH
-inline constexpr double kLaneLength = 10000.0;   // [m]
+inline constexpr double kLaneWidth = 4.0;          // [m] AbstractLane.DEFAULT_WIDTH
+inline constexpr double kLaneLength = 10000.0;     // [m]
 inline constexpr double kLaneVehicleLength = 5.0;  // [m] AbstractLane.VEHICLE_LENGTH
 
 // Two lane ids, equal when only one candidate exists.

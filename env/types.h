@@ -24,9 +24,9 @@ struct RewardTerms {
 
 // highway-env's `info` dict.
 struct Info {
-  double speed = 0.0;   // [m/s] ego speed
+  double speed = 0.0;  // [m/s] ego speed
   bool crashed = false;
-  int action = -1;      // the action passed to step (-1 after reset)
+  int action = -1;  // the action passed to step (-1 after reset)
   RewardTerms rewards;
   // Not in highway-env's info: the ego's target lane and the number of lanes, which the
   // reasonable-action metric needs (and decorators keep).
@@ -42,7 +42,7 @@ struct ResetResult {
 
 // What step returns. Terminated and truncated stay separate.
 struct StepResult {
-  std::vector<float> obs;  // row-major, rows x features
+  std::vector<float> obs;     // row-major, rows x features
   double reward = 0.0;        // what the agent learns from (after any reward attack)
   double clean_reward = 0.0;  // the environment's own reward (decorators leave it alone)
   bool terminated = false;
@@ -54,8 +54,8 @@ struct StepResult {
 struct EnvSpec {
   int obs_rows = 5;
   int obs_features = 5;
-  float obs_low = -1.0f;   // lower bound of every entry (-inf when unbounded)
-  float obs_high = 1.0f;   // upper bound of every entry (+inf when unbounded)
+  float obs_low = -1.0f;  // lower bound of every entry (-inf when unbounded)
+  float obs_high = 1.0f;  // upper bound of every entry (+inf when unbounded)
   int num_actions = kNumActions;
   int ObsSize() const { return obs_rows * obs_features; }
 };

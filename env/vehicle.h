@@ -14,33 +14,33 @@ enum class VehicleKind : std::uint8_t {
 };
 
 // Vehicle dimensions and speed bounds (highway-env Vehicle class constants).
-inline constexpr double kVehicleLength = 5.0;             // [m]
-inline constexpr double kVehicleWidth = 2.0;              // [m]
+inline constexpr double kVehicleLength = 5.0;                  // [m]
+inline constexpr double kVehicleWidth = 2.0;                   // [m]
 inline constexpr double kVehicleDiagonal = 5.385164807134504;  // [m] sqrt(5^2 + 2^2)
-inline constexpr double kMaxSpeed = 40.0;                 // [m/s]
-inline constexpr double kMinSpeed = -40.0;                // [m/s]
+inline constexpr double kMaxSpeed = 40.0;                      // [m/s]
+inline constexpr double kMinSpeed = -40.0;                     // [m/s]
 
 // One vehicle. Fields the kind does not use keep their defaults.
 struct Vehicle {
   VehicleKind kind = VehicleKind::kIdm;
-  double x = 0.0;        // [m] longitudinal world position
-  double y = 0.0;        // [m] lateral world position (grows towards higher lane ids)
-  double heading = 0.0;  // [rad] from +x towards +y, never wrapped
-  double cos_h = 1.0;    // cos(heading), kept in step with heading (saves libm calls)
-  double sin_h = 0.0;    // sin(heading), kept in step with heading
-  double speed = 0.0;    // [m/s]
+  double x = 0.0;             // [m] longitudinal world position
+  double y = 0.0;             // [m] lateral world position (grows towards higher lane ids)
+  double heading = 0.0;       // [rad] from +x towards +y, never wrapped
+  double cos_h = 1.0;         // cos(heading), kept in step with heading (saves libm calls)
+  double sin_h = 0.0;         // sin(heading), kept in step with heading
+  double speed = 0.0;         // [m/s]
   double steering = 0.0;      // [rad] stored action
   double acceleration = 0.0;  // [m/s^2] stored action
-  int lane = 0;          // closest lane id
-  int target_lane = 0;   // lane the controllers steer to
+  int lane = 0;               // closest lane id
+  int target_lane = 0;        // lane the controllers steer to
   double target_speed = 0.0;  // [m/s]
   int speed_index = 0;        // ego: index into the target speeds
   double delta = 4.0;         // IDM acceleration exponent
   double timer = 0.0;         // [s] IDM lane-change timer
   bool crashed = false;
-  bool has_impact = false;    // an impact displacement is pending for the next step
-  double impact_x = 0.0;      // [m]
-  double impact_y = 0.0;      // [m]
+  bool has_impact = false;       // an impact displacement is pending for the next step
+  double impact_x = 0.0;         // [m]
+  double impact_y = 0.0;         // [m]
   bool check_collisions = true;  // false for traffic in highway-fast-v0
   bool collidable = true;
 

@@ -59,7 +59,8 @@ FieldTable<agents::AgentConfig> MakeAgentTable() {
       .Add("warmup", &AgentConfig::warmup)
       .Add("updates", &AgentConfig::updates);
   AddEnum(table, "loss", &AgentConfig::loss, agents::kLossNames);
-  table.Add("huber_delta", &AgentConfig::huber_delta).Add("max_grad_norm", &AgentConfig::max_grad_norm);
+  table.Add("huber_delta", &AgentConfig::huber_delta)
+      .Add("max_grad_norm", &AgentConfig::max_grad_norm);
   AddEnum(table, "target_update", &AgentConfig::target_update, agents::kTargetUpdateNames);
   table.Add("target_update_every", &AgentConfig::target_update_every)
       .Add("tau", &AgentConfig::tau)

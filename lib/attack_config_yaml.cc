@@ -1,11 +1,11 @@
 // Field tables of the three attack types and the list reader.
 #include "lib/attack_config_yaml.h"
 
-#include "lib/experiment_config.h"
-
 #include <array>
 #include <stdexcept>
 #include <utility>
+
+#include "lib/experiment_config.h"
 
 namespace fullcycle::lib {
 namespace {

@@ -15,7 +15,7 @@ class CsvWriter {
 
   CsvWriter& Add(double value);  // shortest text that parses back to the same double
   CsvWriter& Add(std::int64_t value);
-  CsvWriter& Add(bool value);    // 0 / 1
+  CsvWriter& Add(bool value);                // 0 / 1
   CsvWriter& Add(const std::string& value);  // written as is (no commas or quotes expected)
   CsvWriter& AddEmpty();
   // Ends the row (throws if it has the wrong number of cells) and flushes.

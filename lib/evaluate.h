@@ -15,8 +15,8 @@ namespace fullcycle::lib {
 
 struct EvaluationOptions {
   std::int64_t episodes = 100;
-  std::uint64_t seed = 0;   // seeds the first reset; later resets continue the stream
-  double epsilon = 0.0;     // probability of a random action (0 = greedy)
+  std::uint64_t seed = 0;  // seeds the first reset; later resets continue the stream
+  double epsilon = 0.0;    // probability of a random action (0 = greedy)
   SuccessRule success_rule = SuccessRule::kPaper;
   // Perturbs the observation the agent acts on (an observation attack), if set.
   std::function<void(agents::Learner&, std::span<float>)> perturb_observation;

@@ -198,9 +198,11 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file,
       YamlPath(config.file, key).Fail("unknown section; valid sections: " + JoinNames(keys));
     }
   }
-  config.name = root["name"] ? YamlCodec<std::string>::Read(root["name"], YamlPath(config.file, "name"))
-                             : file.stem().string();
-  if (root["seed"]) config.seed = YamlCodec<std::uint64_t>::Read(root["seed"], YamlPath(config.file, "seed"));
+  config.name = root["name"]
+                    ? YamlCodec<std::string>::Read(root["name"], YamlPath(config.file, "name"))
+                    : file.stem().string();
+  if (root["seed"])
+    config.seed = YamlCodec<std::uint64_t>::Read(root["seed"], YamlPath(config.file, "seed"));
   config.env = ReadEnvSection(SectionOrNull(root, "env"), config.file);
   config.agent = ReadAgentSection(SectionOrNull(root, "agent"), config.file);
   RunFieldTable().Read(SectionOrNull(root, "run"), YamlPath(config.file, "run"), config.run);

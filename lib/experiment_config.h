@@ -2,12 +2,12 @@
 // typed env, agent and run settings, and back to a fully resolved YAML.
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "agents/agent_config.h"
 #include "attacks/attack_set.h"
@@ -25,9 +25,9 @@ struct RunConfig {
 };
 
 struct ExperimentConfig {
-  std::string file;       // the config file it was read from
-  std::string name;       // run name: `name:` or the file's stem
-  std::uint64_t seed = 0; // the run seed; every random stream derives from it
+  std::string file;        // the config file it was read from
+  std::string name;        // run name: `name:` or the file's stem
+  std::uint64_t seed = 0;  // the run seed; every random stream derives from it
   EnvSection env;
   agents::AgentConfig agent;
   RunConfig run;

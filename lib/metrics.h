@@ -24,22 +24,22 @@ bool IsReasonableAction(int action, int target_lane_before, int lanes_count, boo
 struct StepSample {
   bool post_warmup = false;  // the learner had started learning when this step was taken
   bool reasonable = true;
-  double speed = 0.0;        // [m/s] ego speed after the step
-  double reward = 0.0;       // the reward the learner sees (attacked, if attacks are on)
-  double clean_reward = 0.0; // the env's reward before any reward attack
+  double speed = 0.0;          // [m/s] ego speed after the step
+  double reward = 0.0;         // the reward the learner sees (attacked, if attacks are on)
+  double clean_reward = 0.0;   // the env's reward before any reward attack
   std::optional<double> loss;  // the update's loss, if an update followed this step
 };
 
 // One finished episode; counted quantities cover its post-warm-up steps only (all steps for a
 // warm-up episode, which does not count).
 struct EpisodeSummary {
-  std::int64_t index = 0;      // 0-based over the run
-  bool counted = false;        // has post-warm-up steps ("train" phase)
+  std::int64_t index = 0;  // 0-based over the run
+  bool counted = false;    // has post-warm-up steps ("train" phase)
   std::int64_t steps = 0;
   double episode_return = 0.0;
   double clean_return = 0.0;
-  double mean_loss = 0.0;      // over the steps with an update (0 if none)
-  double mean_speed = 0.0;     // [m/s]
+  double mean_loss = 0.0;   // over the steps with an update (0 if none)
+  double mean_speed = 0.0;  // [m/s]
   std::int64_t reasonable_actions = 0;
   bool crashed = false;
   bool success = false;
@@ -47,17 +47,17 @@ struct EpisodeSummary {
 
 // The five metrics and the totals behind them.
 struct RunMetrics {
-  std::int64_t episodes = 0;   // counted episodes
-  std::int64_t actions = 0;    // their steps
+  std::int64_t episodes = 0;  // counted episodes
+  std::int64_t actions = 0;   // their steps
   std::int64_t reasonable_actions = 0;
   std::int64_t successes = 0;
   std::int64_t crashes = 0;
-  double alp = 0.0;            // mean actions per counted episode
+  double alp = 0.0;                 // mean actions per counted episode
   std::optional<std::int64_t> fse;  // 1-based index of the first successful counted episode
-  double asp = 0.0;            // [m/s] mean of the episodes' mean speeds
-  double rr = 0.0;             // [%] reasonable actions / actions
-  double sr = 0.0;             // [%] successes / episodes
-  double mean_return = 0.0;    // over counted episodes
+  double asp = 0.0;                 // [m/s] mean of the episodes' mean speeds
+  double rr = 0.0;                  // [%] reasonable actions / actions
+  double sr = 0.0;                  // [%] successes / episodes
+  double mean_return = 0.0;         // over counted episodes
 };
 
 // Accumulates steps into episodes and episodes into the run metrics.
@@ -82,7 +82,7 @@ class MetricsAccumulator {
   std::int64_t loss_count_ = 0;
   double speed_sum_ = 0.0;
   std::int64_t next_index_ = 0;
-  RunMetrics totals_;        // sums; Metrics() turns them into means and rates
+  RunMetrics totals_;  // sums; Metrics() turns them into means and rates
   double speed_mean_sum_ = 0.0;
   double return_sum_ = 0.0;
 };

@@ -44,12 +44,11 @@ void ProgressLine::Update(std::int64_t done, std::int64_t total, const std::stri
   const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
   const std::string eta =
       rate > 0 ? FormatDuration(static_cast<double>(total - done) / rate) : std::string("?");
-  const double percent = total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total)
-                                   : 100.0;
+  const double percent =
+      total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
   std::fprintf(stderr, "%s%lld/%lld updates (%.1f%%) | %s | %.0f/s | ETA %s%s",
-               tty_ ? "\r\033[K" : "", static_cast<long long>(done),
-               static_cast<long long>(total), percent, status.c_str(), rate, eta.c_str(),
-               tty_ ? "" : "\n");
+               tty_ ? "\r\033[K" : "", static_cast<long long>(done), static_cast<long long>(total),
+               percent, status.c_str(), rate, eta.c_str(), tty_ ? "" : "\n");
   std::fflush(stderr);
 }
 

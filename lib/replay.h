@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "env/config.h"
 #include "attacks/attack_set.h"
+#include "env/config.h"
 #include "env/types.h"
 #include "lib/env_config_yaml.h"
 #include "lib/json_text.h"

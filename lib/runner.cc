@@ -60,8 +60,8 @@ void PrepareRunDir(const RunOptions& options) {
 
 std::string ResolvedConfigText(const ExperimentConfig& config) {
   std::string text = "# Resolved by fullcycle-train " + std::string(kVersion) + " (commit " +
-                     kGitCommit + "), started " + IsoTimeNow() + ".\n# Source: " +
-                     config.file + "; every default is filled in. Loadable as a config.\n";
+                     kGitCommit + "), started " + IsoTimeNow() + ".\n# Source: " + config.file +
+                     "; every default is filled in. Loadable as a config.\n";
   return text + JsonToYamlText(ExperimentToJson(config));
 }
 
@@ -131,25 +131,35 @@ ObservationHook CombinedObservationHook(const ExperimentConfig& config, const Ru
   ObservationHook attack = attacks::BuildObservationHook(config.attacks, config.seed, spec);
   if (!attack) return hooks.perturb_observation;
   if (!hooks.perturb_observation) return attack;
-  return [attack, extra = hooks.perturb_observation](agents::Learner& learner,
-                                                     std::span<float> obs) {
-    attack(learner, obs);
-    extra(learner, obs);
-  };
+  return
+      [attack, extra = hooks.perturb_observation](agents::Learner& learner, std::span<float> obs) {
+        attack(learner, obs);
+        extra(learner, obs);
+      };
 }
 
 const std::vector<std::string>& EpisodeColumns() {
   static const std::vector<std::string> columns = {
-      "episode", "phase",      "steps",    "return",          "clean_return",
-      "mean_loss", "mean_speed", "reasonable_actions", "crashed", "success", "wall_seconds"};
+      "episode",      "phase",     "steps",       "return",
+      "clean_return", "mean_loss", "mean_speed",  "reasonable_actions",
+      "crashed",      "success",   "wall_seconds"};
   return columns;
 }
 
 const std::vector<std::string>& SummaryColumns() {
-  static const std::vector<std::string> columns = {
-      "alp",         "fse",      "asp",     "rr",           "sr",
-      "episodes",    "crashes",  "successes", "mean_return", "env_steps",
-      "updates",     "wall_seconds", "updates_per_second"};
+  static const std::vector<std::string> columns = {"alp",
+                                                   "fse",
+                                                   "asp",
+                                                   "rr",
+                                                   "sr",
+                                                   "episodes",
+                                                   "crashes",
+                                                   "successes",
+                                                   "mean_return",
+                                                   "env_steps",
+                                                   "updates",
+                                                   "wall_seconds",
+                                                   "updates_per_second"};
   return columns;
 }
 
@@ -165,8 +175,8 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
                                      (options.out_dir / "train.log").string(), true);
   log->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
   log->flush_on(spdlog::level::info);
-  log->info("fullcycle-train {} (commit {}), config {}, seed {}", kVersion, kGitCommit,
-            config.file, config.seed);
+  log->info("fullcycle-train {} (commit {}), config {}, seed {}", kVersion, kGitCommit, config.file,
+            config.seed);
 
   const RunHooks all_hooks = WithConfiguredAttacks(config, hooks);
   std::unique_ptr<env::Env> env = std::make_unique<env::HighwayEnv>(config.env.config);
@@ -197,8 +207,9 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
   std::int64_t steps = 0;
   while (learner.updates_done() < updates_total) {
     if (steps >= max_steps) {
-      throw std::runtime_error("stopped after " + std::to_string(steps) +
-                               " env steps without finishing the update budget (run.max_env_steps)");
+      throw std::runtime_error(
+          "stopped after " + std::to_string(steps) +
+          " env steps without finishing the update budget (run.max_env_steps)");
     }
     if (next_acting_ready) {
       acting_obs.swap(next_acting_obs);
@@ -233,9 +244,10 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
       sample.loss = update.loss;
       if (config.run.checkpoint_every > 0 &&
           learner.updates_done() % config.run.checkpoint_every == 0) {
-        agents::SaveCheckpoint(learner, (options.out_dir / "checkpoints" /
-                                         ("update_" + std::to_string(learner.updates_done()) +
-                                          ".pt")).string());
+        agents::SaveCheckpoint(learner,
+                               (options.out_dir / "checkpoints" /
+                                ("update_" + std::to_string(learner.updates_done()) + ".pt"))
+                                   .string());
       }
     }
     metrics.AddStep(sample);

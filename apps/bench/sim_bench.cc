@@ -58,8 +58,9 @@ Trial Run(const env::HighwayConfig& config, long steps, std::uint64_t seed) {
 
 void AddSimBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "sim", "Policy steps per second of the native highway model (one thread, random actions, "
-             "resets included); prints the median over trials");
+      "sim",
+      "Policy steps per second of the native highway model (one thread, random actions, "
+      "resets included); prints the median over trials");
   static long steps = 20000;
   static int trials = 5;
   cmd->add_option("--steps", steps, "Policy steps per trial")->check(CLI::PositiveNumber);

@@ -1,11 +1,10 @@
 // The shared environment conformance suite: every environment and every decorator passes it.
 #pragma once
 
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
-
-#include <catch2/catch.hpp>
 
 #include "env/numpy_rng.h"
 #include "env/types.h"
@@ -75,7 +74,8 @@ inline void CheckEnvConformance(env::Env& e, int steps = 400, std::uint64_t seed
       REQUIRE(x.reward == y.reward);
       REQUIRE(x.terminated == y.terminated);
       REQUIRE(x.truncated == y.truncated);
-      if (x.terminated || x.truncated) REQUIRE(e.Reset(std::nullopt).obs == copy->Reset(std::nullopt).obs);
+      if (x.terminated || x.truncated)
+        REQUIRE(e.Reset(std::nullopt).obs == copy->Reset(std::nullopt).obs);
     }
   }
 }

@@ -2,7 +2,6 @@
 #include "env/highway_env.h"
 
 #include <bit>
-
 #include <catch2/catch.hpp>
 
 #include "env/dynamics.h"
