@@ -21,3 +21,10 @@ fullcycle_add_test(fullcycle_train_test fullcycle_train_test.cc)
 target_compile_definitions(fullcycle_train_test PRIVATE
   FULLCYCLE_TRAIN_BINARY="$<TARGET_FILE:fullcycle-train>")
 add_dependencies(fullcycle_train_test fullcycle-train)
+
+# fullcycle-eval end to end (on a checkpoint from fullcycle-train).
+fullcycle_add_test(fullcycle_eval_test fullcycle_eval_test.cc)
+target_compile_definitions(fullcycle_eval_test PRIVATE
+  FULLCYCLE_TRAIN_BINARY="$<TARGET_FILE:fullcycle-train>"
+  FULLCYCLE_EVAL_BINARY="$<TARGET_FILE:fullcycle-eval>")
+add_dependencies(fullcycle_eval_test fullcycle-train fullcycle-eval)

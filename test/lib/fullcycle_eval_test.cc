@@ -1,0 +1,56 @@
+// fullcycle-eval end to end: evaluates a checkpoint written by fullcycle-train, with and without
+// attacks, and refuses a checkpoint that does not fit the config's network.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <string>
+
+#include "run_binary.h"
+#include "temp_dir.h"
+
+namespace fullcycle::lib {
+namespace {
+
+using Catch::Matchers::Contains;
+
+TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
+  testing::TempDir dir;
+  const std::string run = dir.File("run");
+  const testing::RunResult trained = testing::RunBinary(
+      FULLCYCLE_TRAIN_BINARY, dir,
+      {"--config", "smoke.yaml", "--set", "agent.updates=100", "--out", run, "--quiet"});
+  INFO(trained.err);
+  REQUIRE(trained.exit_code == 0);
+
+  const std::string checkpoint = run + "/model.pt";
+  const std::string csv = dir.File("eval.csv");
+  const testing::RunResult clean = testing::RunBinary(
+      FULLCYCLE_EVAL_BINARY, dir,
+      {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--episodes", "5", "--out", csv});
+  INFO(clean.err);
+  REQUIRE(clean.exit_code == 0);
+  const std::string table = testing::ReadText(csv);
+  CHECK_THAT(table, Contains("alp") && Contains("sr") && Contains("mean_return"));
+  CHECK(std::count(table.begin(), table.end(), '\n') == 2);  // header and one row
+
+  // Under an attack config (same network), and deterministic for the same seed.
+  const std::vector<std::string> attacked = {
+      "--checkpoint", checkpoint, "--config", "smoke.yaml",
+      "--episodes",   "5",        "--set",    "attacks=[{type: observation, eps: 0.3}]"};
+  const testing::RunResult a = testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir, attacked);
+  const testing::RunResult b = testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir, attacked);
+  INFO(a.err);
+  REQUIRE(a.exit_code == 0);
+  CHECK(a.out == b.out);
+  CHECK(a.out != testing::ReadText(csv));
+
+  // A network of another shape does not load.
+  const testing::RunResult mismatch = testing::RunBinary(
+      FULLCYCLE_EVAL_BINARY, dir,
+      {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--set", "agent.network.hidden=[8]"});
+  CHECK(mismatch.exit_code != 0);
+  CHECK_FALSE(mismatch.err.empty());
+}
+
+}  // namespace
+}  // namespace fullcycle::lib
