@@ -32,7 +32,8 @@ std::string FormatDuration(double seconds) {
   return text;
 }
 
-void ProgressLine::Update(std::int64_t done, std::int64_t total, const std::string& status) {
+void ProgressLine::Update(std::int64_t done, std::int64_t total,
+                          const std::function<std::string()>& status) {
   if (quiet_) return;
   const auto now = std::chrono::steady_clock::now();
   const double since_print = std::chrono::duration<double>(now - last_print_).count();
@@ -48,7 +49,7 @@ void ProgressLine::Update(std::int64_t done, std::int64_t total, const std::stri
       total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
   std::fprintf(stderr, "%s%lld/%lld updates (%.1f%%) | %s | %.0f/s | ETA %s%s",
                tty_ ? "\r\033[K" : "", static_cast<long long>(done), static_cast<long long>(total),
-               percent, status.c_str(), rate, eta.c_str(), tty_ ? "" : "\n");
+               percent, status().c_str(), rate, eta.c_str(), tty_ ? "" : "\n");
   std::fflush(stderr);
 }
 

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <string>
 
 namespace fullcycle::lib {
@@ -12,8 +13,9 @@ class ProgressLine {
   // `quiet` silences it; plain lines are printed at most every `plain_interval_s` seconds.
   explicit ProgressLine(bool quiet, double plain_interval_s = 10.0);
 
-  // Reports `done` of `total` units with a status text; rate and ETA are computed here.
-  void Update(std::int64_t done, std::int64_t total, const std::string& status);
+  // Reports `done` of `total` units; rate and ETA are computed here. `status` is called only
+  // when a line is actually printed (the call sits in the training loop).
+  void Update(std::int64_t done, std::int64_t total, const std::function<std::string()>& status);
   // Ends the line (a final newline on a terminal).
   void Finish();
 

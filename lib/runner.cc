@@ -267,7 +267,8 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
       obs = std::move(result.obs);
       next_acting_ready = store_perturbed;
     }
-    progress.Update(learner.updates_done(), updates_total, Status(metrics.Metrics()));
+    progress.Update(learner.updates_done(), updates_total,
+                    [&metrics] { return Status(metrics.Metrics()); });
   }
   progress.Finish();
 
