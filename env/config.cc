@@ -2,6 +2,7 @@
 // the native highway model's configuration.
 #include "env/config.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -115,10 +116,20 @@ void ValidateRewards(const HighwayConfig& config, const Checker& check) {
   check.Finite("high_speed_reward", config.high_speed_reward);
   check.StrictlyIncreasing("reward_speed_range", config.reward_speed_range.data(),
                            config.reward_speed_range.size(), "[low, high] with low < high");
-  const double best = config.high_speed_reward + config.right_lane_reward;
+  check.Finite("correct_act_reward", config.correct_act_reward);
+  const auto& functions = RewardFunctionNames();
+  if (std::find(functions.begin(), functions.end(), config.reward_function) == functions.end()) {
+    check.Fail("reward_function",
+               "must be one of highway_env | reference, got \"" + config.reward_function + "\"");
+  }
+  const bool reference = config.reward_function == "reference";
+  const double best =
+      config.high_speed_reward + (reference ? config.correct_act_reward : config.right_lane_reward);
+  const char* best_terms = reference ? "high_speed_reward + correct_act_reward"
+                                     : "high_speed_reward + right_lane_reward";
   if (config.normalize_reward && best == config.collision_reward) {
     check.Fail("collision_reward",
-               "must differ from high_speed_reward + right_lane_reward (" + Num(best) +
+               std::string("must differ from ") + best_terms + " (" + Num(best) +
                    ") when normalize_reward is true (the reward is rescaled by their "
                    "difference), got " +
                    Num(config.collision_reward));
@@ -142,6 +153,11 @@ void ValidateModifiedConstants(const HighwayConfig& config, const Checker& check
 }
 
 }  // namespace
+
+const std::vector<std::string>& RewardFunctionNames() {
+  static const std::vector<std::string> names = {"highway_env", "reference"};
+  return names;
+}
 
 const std::vector<std::string>& PresetNames() {
   static const std::vector<std::string> names = {std::string(kHighwayV0),

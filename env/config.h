@@ -46,9 +46,16 @@ struct HighwayConfig {
   double right_lane_reward = 0.1;      // reward weight of the (target) lane index
   double high_speed_reward = 0.4;      // reward weight of the scaled forward speed
   std::array<double, 2> reward_speed_range = {20.0, 30.0};  // [m/s] speed mapped to [0, 1]
-  bool normalize_reward = true;    // affine rescale of the reward to [0, 1]
-  bool offroad_terminal = false;   // terminate when the ego leaves the road
-  bool traffic_collisions = true;  // false: only pairs with the ego collide (highway-fast-v0)
+  bool normalize_reward = true;  // affine rescale of the reward to [0, 1]
+  // highway_env: highway-env's reward (collision, right lane, forward speed; on-road factor).
+  // reference: the FullCycle authors' per-step reward (reference §2.5): collision (0 off-road) +
+  // high_speed_reward * scalar speed mapped by reward_speed_range + correct_act_reward if the
+  // action is reasonable (no LANE_LEFT in the leftmost / LANE_RIGHT in the rightmost target lane),
+  // rescaled from [collision_reward, high_speed_reward + correct_act_reward] to [0, 1].
+  std::string reward_function = "highway_env";
+  double correct_act_reward = 0.5;  // reference reward: weight of a reasonable action
+  bool offroad_terminal = false;    // terminate when the ego leaves the road
+  bool traffic_collisions = true;   // false: only pairs with the ego collide (highway-fast-v0)
   ObservationConfig observation;
 
   // Constants of upstream highway-env that the FullCycle authors changed (reference §3.3).
@@ -62,6 +69,9 @@ struct HighwayConfig {
 
   int FramesPerStep() const { return simulation_frequency / policy_frequency; }
 };
+
+// The allowed values of `reward_function`, in a fixed order ("highway_env", "reference").
+const std::vector<std::string>& RewardFunctionNames();
 
 // The names of the presets, in a fixed order ("highway-v0", "highway-fast-v0").
 const std::vector<std::string>& PresetNames();

@@ -156,6 +156,7 @@ StepResult HighwayEnv::Step(int action) {
     throw std::out_of_range("action " + std::to_string(action) + " is outside 0..4");
   }
   if (!state_.episode_started) throw std::logic_error("HighwayEnv::Step before Reset");
+  const int target_lane_before = state_.vehicles.front().target_lane;
   state_.time += 1.0 / config_.policy_frequency;
   const int frames = config_.FramesPerStep();
   for (int frame = 0; frame < frames; ++frame) {
@@ -164,7 +165,9 @@ StepResult HighwayEnv::Step(int action) {
   StepResult result;
   result.obs = Observe();
   result.info = MakeInfo(action);
-  result.reward = ComputeReward(result.info.rewards);
+  result.reward = config_.reward_function == "reference"
+                      ? ComputeReferenceReward(result.info, target_lane_before)
+                      : ComputeReward(result.info.rewards);
   result.clean_reward = result.reward;
   const Vehicle& ego = state_.vehicles.front();
   result.terminated = ego.crashed || (config_.offroad_terminal && !OnRoad(ego));
@@ -204,6 +207,22 @@ double HighwayEnv::ComputeReward(const RewardTerms& terms) const {
                   config_.high_speed_reward + config_.right_lane_reward, 0.0, 1.0);
   }
   return reward * terms.on_road;
+}
+
+double HighwayEnv::ComputeReferenceReward(const Info& info, int target_lane_before) const {
+  // r_env: the crash penalty, 0 off the road; then the scalar (not forward) speed term.
+  double reward = config_.collision_reward * info.rewards.collision * info.rewards.on_road;
+  const double scaled =
+      Lmap(info.speed, config_.reward_speed_range[0], config_.reward_speed_range[1], 0.0, 1.0);
+  reward += config_.high_speed_reward * Clip(scaled, 0.0, 1.0);
+  if (IsReasonableLaneAction(info.action, target_lane_before, road_.lanes_count)) {
+    reward += config_.correct_act_reward;
+  }
+  if (config_.normalize_reward) {
+    reward = Lmap(reward, config_.collision_reward,
+                  config_.high_speed_reward + config_.correct_act_reward, 0.0, 1.0);
+  }
+  return reward;
 }
 
 Info HighwayEnv::MakeInfo(int action) const {

@@ -53,6 +53,9 @@ class HighwayEnv : public Env {
   std::vector<float> Observe() const;
   RewardTerms ComputeRewardTerms() const;
   double ComputeReward(const RewardTerms& terms) const;
+  // The authors' reward (reward_function: reference) of a step that took `info.action` from a
+  // state whose ego target lane was `target_lane_before`.
+  double ComputeReferenceReward(const Info& info, int target_lane_before) const;
 
   // For decorators that put stationary vehicles on the road: appended to the road's list.
   void AddStaticVehicle(double x, int lane);

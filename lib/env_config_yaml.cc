@@ -122,6 +122,9 @@ FieldTable<env::HighwayConfig> MakeEnvTable() {
       .Add("reward_speed_range", &HighwayConfig::reward_speed_range)
       .Add("normalize_reward", &HighwayConfig::normalize_reward)
       .Add("offroad_terminal", &HighwayConfig::offroad_terminal)
+      // The FullCycle authors' reward (reference §2.5) as a named option.
+      .Add("reward_function", &HighwayConfig::reward_function)
+      .Add("correct_act_reward", &HighwayConfig::correct_act_reward)
       // highway-fast-v0's traffic-only collision skip, and FullCycle's changed constants.
       .Add("traffic_collisions", &HighwayConfig::traffic_collisions)
       .Add("speed_limit", &HighwayConfig::speed_limit)

@@ -16,10 +16,7 @@ std::optional<SuccessRule> SuccessRuleFromName(std::string_view name) {
 }
 
 bool IsReasonableAction(int action, int target_lane_before, int lanes_count, bool on_road_after) {
-  if (!on_road_after) return false;
-  if (action == env::kLaneLeft && target_lane_before == 0) return false;
-  if (action == env::kLaneRight && target_lane_before == lanes_count - 1) return false;
-  return true;
+  return on_road_after && env::IsReasonableLaneAction(action, target_lane_before, lanes_count);
 }
 
 void MetricsAccumulator::AddStep(const StepSample& step) {

@@ -1,6 +1,7 @@
 // The native highway model: conformance, determinism, and the edge cases of SPEC section 11.
 #include "env/highway_env.h"
 
+#include <algorithm>
 #include <bit>
 #include <catch2/catch.hpp>
 
@@ -135,6 +136,39 @@ TEST_CASE("the right-lane reward follows the target lane", "[env][reward]") {
   const StepResult r = e.Step(kLaneRight);
   CHECK(e.ego().target_lane == 3);
   CHECK(r.info.rewards.right_lane == 0.75);
+}
+
+// The authors' reward (reference §2.5), computed by hand from the step's info.
+double HandReferenceReward(const StepResult& r, bool reasonable) {
+  const double speed = std::clamp((r.info.speed - 20.0) / 12.0, 0.0, 1.0);
+  const double sum = (r.info.crashed ? -1.0 : 0.0) + 0.5 * speed + (reasonable ? 0.5 : 0.0);
+  return (sum + 1.0) / 2.0;
+}
+
+TEST_CASE("the reference reward: speed, reasonable-action bonus and crash", "[env][reward]") {
+  HighwayConfig c = PaperRoad();
+  c.reward_function = "reference";
+  c.high_speed_reward = 0.5;
+  c.initial_lane_id = 0;
+  c.vehicles_count = 1;
+  HighwayEnv e(c);
+  e.Reset(1);
+  // LANE_LEFT in the leftmost lane: no bonus; then LANE_RIGHT from lane 0 earns it.
+  StepResult r = e.Step(kLaneLeft);
+  REQUIRE_FALSE(r.info.crashed);
+  CHECK(r.reward == Approx(HandReferenceReward(r, false)).margin(1e-12));
+  r = e.Step(kLaneRight);
+  CHECK(r.reward == Approx(HandReferenceReward(r, true)).margin(1e-12));
+  CHECK(r.reward != Approx(HandReferenceReward(r, false)).margin(1e-3));
+  // A crash costs collision_reward but keeps the speed and reasonable terms (0.375 at 25 m/s).
+  EnvState state = e.state();
+  state.vehicles[1].x = state.vehicles[0].x + 3.0;
+  state.vehicles[1].y = state.vehicles[0].y;
+  e.set_state(state);
+  r = e.Step(kIdle);
+  REQUIRE(r.info.crashed);
+  CHECK(r.reward == Approx(HandReferenceReward(r, true)).margin(1e-12));
+  CHECK(r.clean_reward == r.reward);
 }
 
 TEST_CASE("the ego's absolute x saturates at 1 in the observation", "[env][observation]") {

@@ -1,0 +1,47 @@
+# Settings shared by every cell of the paper's Table 2. Numbers from the paper's Table 1; where
+# the paper is silent, the FullCycle authors' code (docs: ../shared reference, cited as "ref §").
+seed: 0
+env:
+  preset: highway-v0              # ref §3.1: the scripts make highway-v0
+  lanes_count: 5                  # Table 1 lanes_count
+  vehicles_count: 19              # Table 1 vehicles_count
+  simulation_frequency: 10        # Table 1 simu_freq [Hz]
+  policy_frequency: 1             # ref §3.2: one action per second
+  duration: 120                   # ref §3.2: 120-step episodes
+  reward_speed_range: [20, 32]    # Table 1 reward_speed [m/s]
+  collision_reward: -1            # ref §3.2
+  high_speed_reward: 0.5          # ref §3.2
+  reward_function: reference      # ref §2.5: the scripts' per-step reward, mapped to [0, 1]
+  correct_act_reward: 0.5         # ref §3.2: bonus of a reasonable action
+  observation:
+    features: [x, y, vx, vy]      # ref §3.3: "presence" removed from the Kinematics features
+  speed_limit: 20                 # ref §3.3: road speed limit (upstream 30) [m/s]
+  ego_initial_speed: 24           # ref §3.3: ego spawn speed (upstream 25) [m/s]
+  ego_target_speeds: [20, 22, 24, 26, 28, 30, 32]  # ref §3.3: linspace(20, 32, 7) [m/s]
+  ego_speed_tau: 0.2              # ref §3.3: TAU_ACC 0.2 s (upstream 0.6), KP_A = 5
+  ego_braking_factor: 1.1         # ref §3.3: speed command x 1.1 when decelerating
+  traffic_spawn_speed: 20         # ref §3.3: traffic starts at the speed limit [m/s]
+  spawn_spacing_base: 40          # ref §3.3: create_random gap 40 + speed (upstream 12) [m]
+agent:
+  lr: 0.001                       # Table 1 lr (Adam)
+  gamma: 0.9                      # Table 1 gamma
+  batch_size: 20                  # Table 1 batch_size
+  replay_capacity: 4000           # Table 1 mem_capacity 200, x batch 20 in ref §2.1
+  warmup: 4000                    # ref §2.4: learning starts with a full buffer
+  updates: 200000                 # Table 1 train_times
+  loss: mse                       # ref §2.1: nn.MSELoss
+  network:
+    hidden: [1024, 1024]          # ref §2.2: DQN / DDQN 20-1024-1024-5
+    stream_hidden: [1024]         # ref §2.2: DuDQN V and A streams, one hidden layer each
+    dueling_layout: separate_streams  # ref §2.2: no shared trunk
+    activation: relu              # ref §2.2
+    init: normal                  # ref §2.2: weight.data.normal_(0, 0.1), default biases
+    init_sigma: 0.1               # ref §2.2
+  target_update: soft             # ref §2.3: Polyak update of the target net
+  target_update_every: 60         # ref §2.1: T_N_update_FQ = 60 learn steps
+  bootstrap_terminals: true       # ref §2.3: no done mask in the TD target (the paper is silent)
+  epsilon:
+    schedule: constant            # ref §2.4: epsilon is never changed
+    start: 0.1                    # ref §2.1: e = 0.1
+run:
+  success_rule: paper             # paper §4.2: time limit reached, no crash, no unreasonable act

@@ -1,0 +1,2 @@
+# No attack.
+attacks: []
