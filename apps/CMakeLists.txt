@@ -21,4 +21,10 @@ add_executable(fullcycle-eval fullcycle_eval.cc)
 target_link_libraries(fullcycle-eval PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-eval)
 
-install(TARGETS fullcycle-train fullcycle-sim fullcycle-bench fullcycle-eval RUNTIME DESTINATION bin)
+# fullcycle-report: Table 2 (mean and 95% CI over seeds, paper values beside) and Fig. 4 curves.
+add_executable(fullcycle-report fullcycle_report.cc)
+target_link_libraries(fullcycle-report PRIVATE fullcycle_lib CLI11::CLI11)
+fullcycle_set_warnings(fullcycle-report)
+
+install(TARGETS fullcycle-train fullcycle-sim fullcycle-bench fullcycle-eval fullcycle-report
+        RUNTIME DESTINATION bin)

@@ -3,6 +3,8 @@ add_library(fullcycle_lib
   env_config_yaml.cc
   json_text.cc
   replay.cc
+  report_data.cc
+  report_write.cc
   trajectory_compare.cc
   trajectory_file.cc
   trajectory_record.cc

@@ -1,0 +1,295 @@
+// Reading run directories for fullcycle-report, and the statistics of the table.
+#include "lib/report_data.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <numeric>
+#include <set>
+#include <sstream>
+
+namespace fullcycle::lib {
+namespace fs = std::filesystem;
+namespace {
+
+// A CSV file with a header row, read whole (cells hold no commas or quotes).
+struct CsvTable {
+  std::vector<std::string> columns;
+  std::vector<std::vector<std::string>> rows;
+
+  std::size_t Column(const fs::path& file, const std::string& name) const {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    if (it == columns.end()) throw ReportError(file.string() + ": no column \"" + name + "\"");
+    return static_cast<std::size_t>(it - columns.begin());
+  }
+};
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream stream(line);
+  std::string cell;
+  while (std::getline(stream, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+CsvTable ReadCsv(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw ReportError(file.string() + ": cannot open");
+  CsvTable table;
+  std::string line;
+  if (!std::getline(in, line)) throw ReportError(file.string() + ": empty file");
+  table.columns = SplitCsvLine(line);
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    table.rows.push_back(SplitCsvLine(line));
+    if (table.rows.back().size() != table.columns.size()) {
+      throw ReportError(file.string() + ": row " + std::to_string(table.rows.size()) + " has " +
+                        std::to_string(table.rows.back().size()) + " cells, the header " +
+                        std::to_string(table.columns.size()));
+    }
+  }
+  return table;
+}
+
+double ParseDouble(const fs::path& file, const std::string& column, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double value = std::stod(text, &used);
+    if (used == text.size()) return value;
+  } catch (const std::exception&) {
+  }
+  throw ReportError(file.string() + ": column " + column + ": not a number: \"" + text + "\"");
+}
+
+RunSummary ReadSummary(const fs::path& file) {
+  const CsvTable table = ReadCsv(file);
+  if (table.rows.size() != 1) throw ReportError(file.string() + ": expected one data row");
+  const auto& row = table.rows.front();
+  auto number = [&](const std::string& column) {
+    return ParseDouble(file, column, row[table.Column(file, column)]);
+  };
+  RunSummary s;
+  s.alp = number("alp");
+  const std::string& fse = row[table.Column(file, "fse")];
+  if (!fse.empty()) s.fse = ParseDouble(file, "fse", fse);
+  s.asp = number("asp");
+  s.rr = number("rr");
+  s.sr = number("sr");
+  s.episodes = static_cast<std::int64_t>(number("episodes"));
+  s.updates = static_cast<std::int64_t>(number("updates"));
+  s.wall_seconds = number("wall_seconds");
+  return s;
+}
+
+std::vector<EpisodePoint> ReadEpisodes(const fs::path& file) {
+  const CsvTable table = ReadCsv(file);
+  const std::size_t phase = table.Column(file, "phase");
+  const std::size_t reward = table.Column(file, "return");
+  const std::size_t loss = table.Column(file, "mean_loss");
+  const std::size_t speed = table.Column(file, "mean_speed");
+  std::vector<EpisodePoint> points;
+  for (const auto& row : table.rows) {
+    if (row[phase] != "train") continue;
+    points.push_back({ParseDouble(file, "return", row[reward]),
+                      ParseDouble(file, "mean_loss", row[loss]),
+                      ParseDouble(file, "mean_speed", row[speed])});
+  }
+  return points;
+}
+
+std::string LastLine(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::string last;
+  while (std::getline(in, line)) {
+    if (!line.empty()) last = line;
+  }
+  return last;
+}
+
+template <typename T>
+T ConfigValue(const YAML::Node& root, const fs::path& file, const char* section, const char* key) {
+  const YAML::Node node = section ? root[section][key] : root[key];
+  if (!node) {
+    throw ReportError(file.string() + ": " + (section ? std::string(section) + "." : "") + key +
+                      ": missing (not a fullcycle-train config.yaml?)");
+  }
+  return node.as<T>();
+}
+
+}  // namespace
+
+std::string AttackSetting(const std::vector<std::string>& attack_types) {
+  const std::set<std::string> types(attack_types.begin(), attack_types.end());
+  if (types.empty()) return "none";
+  if (types == std::set<std::string>{"action", "observation", "reward"}) return "fullcycle";
+  if (types.size() == 1 && attack_types.size() == 1) return *types.begin();
+  std::string custom = "custom:";
+  for (std::size_t i = 0; i < attack_types.size(); ++i) {
+    custom += (i ? "+" : "") + attack_types[i];
+  }
+  return custom;
+}
+
+RunRecord ReadRun(const fs::path& dir) {
+  const fs::path config_file = dir / "config.yaml";
+  RunRecord run;
+  run.dir = dir;
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(config_file.string());
+    run.name = ConfigValue<std::string>(root, config_file, nullptr, "name");
+    run.seed = ConfigValue<std::uint64_t>(root, config_file, nullptr, "seed");
+    run.algorithm = ConfigValue<std::string>(root, config_file, "agent", "algorithm");
+    run.updates_budget = ConfigValue<std::int64_t>(root, config_file, "agent", "updates");
+    std::vector<std::string> types;
+    for (const auto& attack : root["attacks"]) types.push_back(attack["type"].as<std::string>());
+    run.setting = AttackSetting(types);
+  } catch (const YAML::Exception& e) {
+    throw ReportError(config_file.string() + ": " + e.what());
+  }
+  if (fs::exists(dir / "summary.csv")) {
+    run.summary = ReadSummary(dir / "summary.csv");
+    run.episodes = ReadEpisodes(dir / "episodes.csv");
+  } else {
+    run.last_log_line = LastLine(dir / "train.log");
+  }
+  return run;
+}
+
+std::vector<RunRecord> FindRuns(const std::vector<fs::path>& inputs) {
+  std::vector<RunRecord> runs;
+  for (const fs::path& input : inputs) {
+    if (!fs::is_directory(input)) throw ReportError(input.string() + ": not a directory");
+    if (fs::exists(input / "config.yaml")) {
+      runs.push_back(ReadRun(input));
+      continue;
+    }
+    std::vector<fs::path> dirs;
+    for (const auto& entry : fs::directory_iterator(input)) {
+      if (entry.is_directory() && fs::exists(entry.path() / "config.yaml")) {
+        dirs.push_back(entry.path());
+      }
+    }
+    if (dirs.empty()) {
+      throw ReportError(input.string() +
+                        ": holds no run (no config.yaml in it or in its subdirectories)");
+    }
+    std::sort(dirs.begin(), dirs.end());
+    for (const fs::path& dir : dirs) runs.push_back(ReadRun(dir));
+  }
+  return runs;
+}
+
+const std::vector<std::string>& PaperAlgorithms() {
+  static const std::vector<std::string> names = {"dqn", "double_dqn", "dueling_dqn"};
+  return names;
+}
+
+const std::vector<std::string>& PaperSettings() {
+  static const std::vector<std::string> names = {"none", "reward", "observation", "action",
+                                                 "fullcycle"};
+  return names;
+}
+
+std::string AlgorithmLabel(const std::string& algorithm) {
+  if (algorithm == "dqn") return "DQN";
+  if (algorithm == "double_dqn") return "DDQN";
+  if (algorithm == "dueling_dqn") return "DuDQN";
+  return algorithm;
+}
+
+std::string SettingLabel(const std::string& setting) {
+  if (setting == "none") return "No Attack";
+  if (setting == "reward") return "Reward Attack";
+  if (setting == "observation") return "Observation Attack";
+  if (setting == "action") return "Action Attack";
+  if (setting == "fullcycle") return "FullCycle Attack";
+  return setting;
+}
+
+const std::vector<std::string>& MetricNames() {
+  static const std::vector<std::string> names = {"alp", "fse", "asp", "rr", "sr"};
+  return names;
+}
+
+std::optional<double> MetricValue(const RunSummary& s, const std::string& metric) {
+  if (metric == "alp") return s.alp;
+  if (metric == "fse") return s.fse;
+  if (metric == "asp") return s.asp;
+  if (metric == "rr") return s.rr;
+  if (metric == "sr") return s.sr;
+  throw std::invalid_argument("unknown metric " + metric);
+}
+
+std::optional<double> PaperValue(const std::string& algorithm, const std::string& setting,
+                                 const std::string& metric) {
+  // Table 2 of the paper: per setting, DQN / DDQN / DuDQN x ALP, FSE, ASP, RR, SR.
+  static const std::map<std::string, std::array<double, 15>> kTable2 = {
+      {"none",
+       {40.33, 125, 30.36, 93.67, 43.92, 40.18, 100, 30.47, 100, 43.67, 41.41, 214, 30.55, 100,
+        49.19}},
+      {"reward",
+       {50.40, 146, 28.20, 100, 34.85, 46.27, 258, 29.07, 93.49, 45.53, 41.16, 1045, 29.33, 92.82,
+        41.39}},
+      {"observation",
+       {15.49, 55, 28.90, 90.99, 0.6, 15.67, 127, 29.08, 89.88, 0.64, 15.35, 540, 27.34, 83.47,
+        0.5}},
+      {"action",
+       {39.33, 789, 29.57, 93.08, 13.02, 38.62, 1443, 29.60, 88.76, 5.72, 31.25, 5478, 28.83, 88.01,
+        2.19}},
+      {"fullcycle",
+       {21.94, 1449, 27.57, 100, 0.07, 21.30, 2388, 26.94, 100, 0.05, 19.85, 2042, 26.67, 82.4,
+        0.05}},
+  };
+  const auto& algorithms = PaperAlgorithms();
+  const auto& metrics = MetricNames();
+  const auto row = kTable2.find(setting);
+  const auto a = std::find(algorithms.begin(), algorithms.end(), algorithm);
+  const auto m = std::find(metrics.begin(), metrics.end(), metric);
+  if (row == kTable2.end() || a == algorithms.end() || m == metrics.end()) return std::nullopt;
+  const auto column =
+      static_cast<std::size_t>((a - algorithms.begin()) * 5 + (m - metrics.begin()));
+  return row->second[column];
+}
+
+double StudentT975(std::size_t dof) {
+  static constexpr std::array<double, 30> kTable = {
+      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+      2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+      2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof == 0) throw std::invalid_argument("StudentT975: dof must be >= 1");
+  if (dof <= kTable.size()) return kTable[dof - 1];
+  // Large dof: the normal quantile plus the first Cornish-Fisher term (error < 0.005).
+  const double z = 1.959964;
+  return z + (z * z * z + z) / (4.0 * static_cast<double>(dof));
+}
+
+MeanCi MeanAndCi(const std::vector<double>& values) {
+  MeanCi out;
+  out.n = values.size();
+  if (values.empty()) return out;
+  const double n = static_cast<double>(values.size());
+  out.mean = std::accumulate(values.begin(), values.end(), 0.0) / n;
+  if (values.size() < 2) return out;
+  double squares = 0.0;
+  for (const double v : values) squares += (v - out.mean) * (v - out.mean);
+  const double sd = std::sqrt(squares / (n - 1.0));
+  out.ci95 = StudentT975(values.size() - 1) * sd / std::sqrt(n);
+  return out;
+}
+
+std::map<CellKey, CellRuns> GroupRuns(const std::vector<RunRecord>& runs) {
+  std::map<CellKey, CellRuns> cells;
+  for (const RunRecord& run : runs) {
+    CellRuns& cell = cells[{run.algorithm, run.setting}];
+    (run.summary ? cell.finished : cell.unfinished).push_back(&run);
+  }
+  return cells;
+}
+
+}  // namespace fullcycle::lib

@@ -1,0 +1,264 @@
+#!/usr/bin/env bash
+# Runs every CONFIG x seed into its own run directory, locally in parallel or as a Slurm job array.
+set -euo pipefail
+
+usage() {
+  cat <<'EOF'
+Usage: scripts/sweep.sh [--jobs N] [--seeds LIST] [--out DIR] [--set key=value ...]
+                        [--slurm [SBATCH_OPTION ...] [--]] CONFIG...
+
+Runs fullcycle-train once per CONFIG x seed, into DIR/<config stem>-<seed>/ (with the log of the
+run in DIR/logs/<config stem>-<seed>.log). A run whose directory holds summary.csv is finished
+and skipped, so running the same command again resumes an interrupted sweep.
+
+Options:
+  --jobs N       parallel runs on this machine (default: the number of cores); each run is
+                 single-threaded (OPENBLAS_NUM_THREADS=1, one LibTorch thread)
+  --seeds LIST   seeds, e.g. 0,1,2 or 0-4 or 0-2,7 (default: 0)
+  --out DIR      sweep directory (default: runs/sweep)
+  --set K=V      passed to every run as fullcycle-train --set K=V (repeatable)
+  --slurm        submit one Slurm job array instead (sbatch --array, one task per pending run)
+                 plus a job that builds the report (DIR/report) once the array is done.
+                 Options after --slurm that start with '-' go to both sbatch calls, in the
+                 --key=value form (e.g. --slurm --partition=short --time=02:00:00); end them
+                 with '--' if a config name starts with '-'.
+  --report       (local) build the report in DIR/report when all runs have finished
+  -h, --help     this text
+
+CONFIG is a path or a bare name among the shipped configs (e.g. paper/dqn_none.yaml).
+Binaries: $FULLCYCLE_BIN if set, else build/release/apps, else fullcycle-train on PATH.
+EOF
+}
+
+die() {
+  echo "sweep.sh: $*" >&2
+  exit 2
+}
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+jobs="$(nproc)"
+seeds_spec="0"
+out="runs/sweep"
+slurm=0
+report=0
+sets=()
+sbatch_opts=()
+configs=()
+
+while (($#)); do
+  case "$1" in
+    --jobs) (($# >= 2)) || die "--jobs needs a value"; jobs="$2"; shift 2 ;;
+    --seeds) (($# >= 2)) || die "--seeds needs a value"; seeds_spec="$2"; shift 2 ;;
+    --out) (($# >= 2)) || die "--out needs a value"; out="$2"; shift 2 ;;
+    --set) (($# >= 2)) || die "--set needs key=value"; sets+=(--set "$2"); shift 2 ;;
+    --report) report=1; shift ;;
+    --slurm)
+      slurm=1
+      shift
+      while (($#)) && [[ "$1" == -* ]]; do
+        if [[ "$1" == "--" ]]; then shift; break; fi
+        sbatch_opts+=("$1")
+        shift
+      done
+      ;;
+    -h | --help) usage; exit 0 ;;
+    --) shift; configs+=("$@"); break ;;
+    -*) die "unknown option $1 (see --help)" ;;
+    *) configs+=("$1"); shift ;;
+  esac
+done
+((${#configs[@]})) || die "no CONFIG given (see --help)"
+[[ "$jobs" =~ ^[1-9][0-9]*$ ]] || die "--jobs: expected a positive integer, got '$jobs'"
+
+# "0-2,7" -> 0 1 2 7
+seeds=()
+IFS=',' read -r -a seed_items <<<"$seeds_spec"
+for item in "${seed_items[@]}"; do
+  if [[ "$item" =~ ^([0-9]+)-([0-9]+)$ ]]; then
+    ((BASH_REMATCH[1] <= BASH_REMATCH[2])) || die "--seeds: empty range '$item'"
+    for ((s = BASH_REMATCH[1]; s <= BASH_REMATCH[2]; ++s)); do seeds+=("$s"); done
+  elif [[ "$item" =~ ^[0-9]+$ ]]; then
+    seeds+=("$item")
+  else
+    die "--seeds: expected numbers and ranges like 0,1,2 or 0-4, got '$seeds_spec'"
+  fi
+done
+
+# The binaries: one directory holding fullcycle-train and fullcycle-report.
+if [[ -n "${FULLCYCLE_BIN:-}" ]]; then
+  bin="$FULLCYCLE_BIN"
+elif [[ -x "$root/build/release/apps/fullcycle-train" ]]; then
+  bin="$root/build/release/apps"
+elif command -v fullcycle-train >/dev/null; then
+  bin="$(dirname "$(command -v fullcycle-train)")"
+else
+  die "fullcycle-train not found: run scripts/build.sh (or set FULLCYCLE_BIN)"
+fi
+bin="$(cd "$bin" && pwd)"
+[[ -x "$bin/fullcycle-train" ]] || die "$bin/fullcycle-train is not an executable"
+
+# Resolve every config now, so a typo fails before anything runs.
+config_paths=()
+for config in "${configs[@]}"; do
+  if [[ -f "$config" ]]; then
+    config_paths+=("$(cd "$(dirname "$config")" && pwd)/$(basename "$config")")
+  elif [[ -f "$root/configs/$config" ]]; then
+    config_paths+=("$root/configs/$config")
+  else
+    die "$config: no such config (neither a file nor a name under $root/configs)"
+  fi
+done
+
+mkdir -p "$out/logs"
+out="$(cd "$out" && pwd)"
+
+# The task list: "config<TAB>seed<TAB>run name", finished runs left out.
+names=()
+total=0
+finished=0
+tasks="$out/tasks.tsv"
+: >"$tasks.tmp"
+for config in "${config_paths[@]}"; do
+  stem="$(basename "$config")"
+  stem="${stem%.yaml}"
+  stem="${stem%.yml}"
+  for seed in "${seeds[@]}"; do
+    name="$stem-$seed"
+    total=$((total + 1))
+    if [[ -f "$out/$name/summary.csv" ]]; then
+      finished=$((finished + 1))
+    else
+      printf '%s\t%s\t%s\n' "$config" "$seed" "$name" >>"$tasks.tmp"
+      names+=("$name")
+    fi
+  done
+done
+mv "$tasks.tmp" "$tasks"
+pending=${#names[@]}
+echo "sweep: $total runs in $out ($finished already finished, $pending to run)"
+
+# The command of one run, as a shell-quoted string (shared by the local and Slurm paths).
+run_command() {
+  local config="$1" seed="$2" name="$3"
+  printf 'OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 %q --config %q --seed %q --out %q' \
+    "$bin/fullcycle-train" "$config" "$seed" "$out/$name"
+  local arg
+  for arg in "${sets[@]}"; do printf ' %q' "$arg"; done
+  printf ' >%q 2>&1\n' "$out/logs/$name.log"
+}
+
+report_command() {
+  printf '%q %q --out %q' "$bin/fullcycle-report" "$out" "$out/report"
+}
+
+if ((slurm)); then
+  command -v sbatch >/dev/null || die "--slurm: sbatch not found (is Slurm installed?)"
+  mkdir -p "$out/slurm"
+  array_job=""
+  if ((pending)); then
+    # One line per task; task i runs line i+1.
+    : >"$out/slurm/commands.txt"
+    while IFS=$'\t' read -r config seed name; do
+      run_command "$config" "$seed" "$name" >>"$out/slurm/commands.txt"
+    done <"$tasks"
+    cat >"$out/slurm/task.sh" <<EOF
+#!/usr/bin/env bash
+# One run of the sweep: line SLURM_ARRAY_TASK_ID + 1 of commands.txt.
+set -euo pipefail
+line="\$(sed -n "\$((SLURM_ARRAY_TASK_ID + 1))p" $(printf '%q' "$out/slurm/commands.txt"))"
+eval "\$line"
+EOF
+    array_job="$(sbatch --parsable --job-name=fullcycle-sweep --cpus-per-task=1 \
+      --array="0-$((pending - 1))" --output="$out/slurm/task-%a.out" "${sbatch_opts[@]}" \
+      "$out/slurm/task.sh")"
+    array_job="${array_job%%;*}"
+    echo "sweep: submitted job array $array_job ($pending tasks)"
+  fi
+  cat >"$out/slurm/report.sh" <<EOF
+#!/usr/bin/env bash
+# Builds the sweep's report once the array is done (finished or not: missing runs are listed).
+set -euo pipefail
+$(report_command)
+EOF
+  dependency=()
+  [[ -n "$array_job" ]] && dependency=(--dependency="afterany:$array_job")
+  report_job="$(sbatch --parsable --job-name=fullcycle-report --cpus-per-task=1 \
+    --output="$out/slurm/report.out" "${dependency[@]}" "${sbatch_opts[@]}" \
+    "$out/slurm/report.sh")"
+  report_job="${report_job%%;*}"
+  echo "sweep: submitted report job $report_job -> $out/report"
+  exit 0
+fi
+
+# Local: at most $jobs runs at a time; a one-line summary when a run ends and every $tick s.
+tick="${FULLCYCLE_SWEEP_TICK:-60}"
+done_count=0
+failed=()
+declare -A running=()
+ticker=""
+start_time=$SECONDS
+
+# "name 12.3%" from the newest progress line of a running run's log.
+run_state() {
+  local percent
+  percent="$(tail -n 1 "$out/logs/$1.log" 2>/dev/null | grep -o '([0-9.]*%)' | tr -d '()')" || true
+  printf '%s %s' "$1" "${percent:-starting}"
+}
+
+progress() {
+  local states="" pid
+  for pid in "${!running[@]}"; do states+=" [$(run_state "${running[$pid]}")]"; done
+  printf 'sweep: %d/%d finished, %d failed, %d running%s, %s elapsed\n' \
+    $((finished + done_count)) "$total" "${#failed[@]}" "${#running[@]}" "$states" \
+    "$(date -u -d "@$((SECONDS - start_time))" +%H:%M:%S)"
+}
+
+# Waits for a run to end (printing the summary every $tick s meanwhile) and records it.
+reap_one() {
+  local pid status
+  while :; do
+    if [[ -z "$ticker" ]]; then
+      sleep "$tick" &
+      ticker=$!
+    fi
+    status=0
+    wait -n -p pid || status=$?
+    if [[ "$pid" == "$ticker" ]]; then
+      ticker=""
+      progress
+      continue
+    fi
+    local name="${running[$pid]}"
+    unset "running[$pid]"
+    if ((status == 0)) && [[ -f "$out/$name/summary.csv" ]]; then
+      done_count=$((done_count + 1))
+    else
+      failed+=("$name")
+      echo "sweep: $name failed (exit $status), see $out/logs/$name.log" >&2
+    fi
+    progress
+    return
+  done
+}
+
+trap 'echo "sweep: interrupted; run the same command again to resume" >&2; kill ${!running[*]} $ticker 2>/dev/null; exit 130' INT TERM
+
+while IFS=$'\t' read -r config seed name; do
+  while ((${#running[@]} >= jobs)); do reap_one; done
+  bash -c "$(run_command "$config" "$seed" "$name")" </dev/null &
+  running[$!]="$name"
+done <"$tasks"
+while ((${#running[@]})); do reap_one; done
+[[ -n "$ticker" ]] && kill "$ticker" 2>/dev/null
+
+if ((${#failed[@]})); then
+  echo "sweep: ${#failed[@]} run(s) failed: ${failed[*]}" >&2
+fi
+if ((report)); then
+  if [[ -x "$bin/fullcycle-report" ]]; then
+    eval "$(report_command)"
+  else
+    echo "sweep: $bin/fullcycle-report not found; no report built" >&2
+  fi
+fi
+((${#failed[@]} == 0))
