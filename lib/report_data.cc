@@ -196,21 +196,29 @@ const std::vector<std::string>& PaperSettings() {
   return names;
 }
 
-std::string AlgorithmLabel(const std::string& algorithm) {
-  if (algorithm == "dqn") return "DQN";
-  if (algorithm == "double_dqn") return "DDQN";
-  if (algorithm == "dueling_dqn") return "DuDQN";
-  return algorithm;
+namespace {
+
+// Table 2's spelling of the algorithms and settings; anything else keeps its own name.
+std::string Label(const std::string& name) {
+  static const std::map<std::string, std::string> kLabels = {
+      {"dqn", "DQN"},
+      {"double_dqn", "DDQN"},
+      {"dueling_dqn", "DuDQN"},
+      {"none", "No Attack"},
+      {"reward", "Reward Attack"},
+      {"observation", "Observation Attack"},
+      {"action", "Action Attack"},
+      {"fullcycle", "FullCycle Attack"},
+  };
+  const auto it = kLabels.find(name);
+  return it == kLabels.end() ? name : it->second;
 }
 
-std::string SettingLabel(const std::string& setting) {
-  if (setting == "none") return "No Attack";
-  if (setting == "reward") return "Reward Attack";
-  if (setting == "observation") return "Observation Attack";
-  if (setting == "action") return "Action Attack";
-  if (setting == "fullcycle") return "FullCycle Attack";
-  return setting;
-}
+}  // namespace
+
+std::string AlgorithmLabel(const std::string& algorithm) { return Label(algorithm); }
+
+std::string SettingLabel(const std::string& setting) { return Label(setting); }
 
 const std::vector<std::string>& MetricNames() {
   static const std::vector<std::string> names = {"alp", "fse", "asp", "rr", "sr"};

@@ -36,25 +36,15 @@ std::ofstream OpenOut(const fs::path& file) {
   return out;
 }
 
-// Settings in table order: the paper's first, then any others the runs have.
-std::vector<std::string> SettingsInOrder(const std::map<CellKey, CellRuns>& cells) {
-  std::vector<std::string> settings = PaperSettings();
-  for (const auto& [key, cell] : cells) {
-    if (std::find(settings.begin(), settings.end(), key.second) == settings.end()) {
-      settings.push_back(key.second);
-    }
+// The paper's names in its order, then any others the cells have (keys' first or second part).
+template <std::string CellKey::*Part>
+std::vector<std::string> NamesInOrder(const std::map<CellKey, CellRuns>& cells,
+                                      std::vector<std::string> names) {
+  for (const auto& entry : cells) {
+    const std::string& name = entry.first.*Part;
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
   }
-  return settings;
-}
-
-std::vector<std::string> AlgorithmsInOrder(const std::map<CellKey, CellRuns>& cells) {
-  std::vector<std::string> algorithms = PaperAlgorithms();
-  for (const auto& [key, cell] : cells) {
-    if (std::find(algorithms.begin(), algorithms.end(), key.first) == algorithms.end()) {
-      algorithms.push_back(key.first);
-    }
-  }
-  return algorithms;
+  return names;
 }
 
 // A metric's values over a cell's finished runs (FSE only from runs with a success).
@@ -91,8 +81,8 @@ std::string PaperText(const std::string& algorithm, const std::string& setting,
 void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, CellRuns>& cells,
                    const std::vector<std::string>& missing, const ReportOptions& options) {
   std::ofstream md = OpenOut(options.out_dir / "table.md");
-  const auto algorithms = AlgorithmsInOrder(cells);
-  const auto settings = SettingsInOrder(cells);
+  const auto algorithms = NamesInOrder<&CellKey::first>(cells, PaperAlgorithms());
+  const auto settings = NamesInOrder<&CellKey::second>(cells, PaperSettings());
   std::set<std::uint64_t> seeds;
   std::set<std::int64_t> budgets;
   std::size_t finished = 0;

@@ -26,7 +26,8 @@ Options:
   -h, --help     this text
 
 CONFIG is a path or a bare name among the shipped configs (e.g. paper/dqn_none.yaml).
-Binaries: $FULLCYCLE_BIN if set, else build/release/apps, else fullcycle-train on PATH.
+Binaries: $FULLCYCLE_BIN if set, else build/release/apps, else fullcycle-train on PATH; if none
+exists, the script installs the dependencies and builds build/release first.
 EOF
 }
 
@@ -84,19 +85,6 @@ for item in "${seed_items[@]}"; do
   fi
 done
 
-# The binaries: one directory holding fullcycle-train and fullcycle-report.
-if [[ -n "${FULLCYCLE_BIN:-}" ]]; then
-  bin="$FULLCYCLE_BIN"
-elif [[ -x "$root/build/release/apps/fullcycle-train" ]]; then
-  bin="$root/build/release/apps"
-elif command -v fullcycle-train >/dev/null; then
-  bin="$(dirname "$(command -v fullcycle-train)")"
-else
-  die "fullcycle-train not found: run scripts/build.sh (or set FULLCYCLE_BIN)"
-fi
-bin="$(cd "$bin" && pwd)"
-[[ -x "$bin/fullcycle-train" ]] || die "$bin/fullcycle-train is not an executable"
-
 # Resolve every config now, so a typo fails before anything runs.
 config_paths=()
 for config in "${configs[@]}"; do
@@ -109,11 +97,28 @@ for config in "${configs[@]}"; do
   fi
 done
 
+# The binaries: one directory holding fullcycle-train and fullcycle-report.
+if [[ -n "${FULLCYCLE_BIN:-}" ]]; then
+  bin="$FULLCYCLE_BIN"
+elif [[ -x "$root/build/release/apps/fullcycle-train" ]]; then
+  bin="$root/build/release/apps"
+elif command -v fullcycle-train >/dev/null; then
+  bin="$(dirname "$(command -v fullcycle-train)")"
+else
+  echo "sweep: no fullcycle-train built yet: installing and building build/release first" >&2
+  bash "$root/scripts/install-deps.sh" && bash "$root/scripts/build.sh" release ||
+    die "the build failed; fix it or set FULLCYCLE_BIN to a directory with fullcycle-train"
+  bin="$root/build/release/apps"
+fi
+bin="$(cd "$bin" && pwd)"
+[[ -x "$bin/fullcycle-train" ]] || die "$bin/fullcycle-train is not an executable"
+
 mkdir -p "$out/logs"
 out="$(cd "$out" && pwd)"
 
 # The task list: "config<TAB>seed<TAB>run name", finished runs left out.
 names=()
+declare -A stems=()
 total=0
 finished=0
 tasks="$out/tasks.tsv"
@@ -122,6 +127,8 @@ for config in "${config_paths[@]}"; do
   stem="$(basename "$config")"
   stem="${stem%.yaml}"
   stem="${stem%.yml}"
+  [[ -z "${stems[$stem]:-}" ]] || die "$config and ${stems[$stem]} share the run name $stem"
+  stems[$stem]="$config"
   for seed in "${seeds[@]}"; do
     name="$stem-$seed"
     total=$((total + 1))

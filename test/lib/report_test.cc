@@ -45,6 +45,16 @@ void MakeRun(const fs::path& dir, const std::string& algorithm, const std::strin
             "3,train,5,5,5,0.1,25,5,0,1,0.1\n");
 }
 
+// Two finished DQN no-attack runs (seeds 0 and 1, one with a success) and an unfinished DuDQN
+// reward-attack run.
+fs::path MakeSweep(const testing::TempDir& tmp) {
+  const fs::path sweep = tmp.File("sweep");
+  MakeRun(sweep / "a-0", "dqn", " []", 0, 10.0, "3");
+  MakeRun(sweep / "a-1", "dqn", " []", 1, 20.0);
+  MakeRun(sweep / "b-0", "dueling_dqn", "\n  - type: \"reward\"", 0, -1.0);
+  return sweep;
+}
+
 TEST_CASE("attack settings from a config's attack types", "[report]") {
   CHECK(AttackSetting({}) == "none");
   CHECK(AttackSetting({"reward"}) == "reward");
@@ -84,10 +94,7 @@ TEST_CASE("the paper's Table 2 values", "[report]") {
 
 TEST_CASE("runs are found, grouped, and missing ones listed", "[report]") {
   testing::TempDir tmp;
-  const fs::path sweep = tmp.File("sweep");
-  MakeRun(sweep / "a-0", "dqn", " []", 0, 10.0, "3");
-  MakeRun(sweep / "a-1", "dqn", " []", 1, 20.0);
-  MakeRun(sweep / "b-0", "dueling_dqn", "\n  - type: \"reward\"", 0, -1.0);
+  const fs::path sweep = MakeSweep(tmp);
   fs::create_directories(sweep / "logs");  // not a run: skipped
   const auto runs = FindRuns({sweep});
   REQUIRE(runs.size() == 3);
@@ -137,10 +144,7 @@ TEST_CASE("cell curves: mean over seeds, trailing moving average", "[report]") {
 
 TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]") {
   testing::TempDir tmp;
-  const fs::path sweep = tmp.File("sweep");
-  MakeRun(sweep / "a-0", "dqn", " []", 0, 10.0, "3");
-  MakeRun(sweep / "a-1", "dqn", " []", 1, 20.0);
-  MakeRun(sweep / "b-0", "dueling_dqn", "\n  - type: \"reward\"", 0, -1.0);
+  const fs::path sweep = MakeSweep(tmp);
   ReportOptions options;
   options.out_dir = tmp.File("report");
   options.inputs = {sweep.string()};
