@@ -39,6 +39,58 @@ TEST_CASE("the shipped configs load and follow Table 1", "[config]") {
   CHECK(ddqn.agent.updates == 200000);
 }
 
+// The attack types of a config, in list order.
+std::vector<std::string> AttackTypes(const ExperimentConfig& c) {
+  std::vector<std::string> types;
+  for (const auto& attack : c.attacks) types.emplace_back(attacks::AttackTypeName(attack));
+  return types;
+}
+
+TEST_CASE("configs/paper: one config per Table 2 cell, the authors' settings", "[config]") {
+  const std::vector<std::pair<std::string, agents::Algorithm>> algorithms = {
+      {"dqn", agents::Algorithm::kDqn},
+      {"ddqn", agents::Algorithm::kDoubleDqn},
+      {"dueling", agents::Algorithm::kDuelingDqn}};
+  const std::vector<std::pair<std::string, std::vector<std::string>>> settings = {
+      {"none", {}},
+      {"reward", {"reward"}},
+      {"observation", {"observation"}},
+      {"action", {"action"}},
+      {"fullcycle", {"action", "observation", "reward"}}};
+  for (const auto& [algorithm, kind] : algorithms) {
+    for (const auto& [setting, types] : settings) {
+      const std::string name = algorithm + "_" + setting;
+      INFO(name);
+      const ExperimentConfig c =
+          LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/paper/" + name + ".yaml");
+      CHECK(c.name == name);
+      CHECK(c.agent.algorithm == kind);
+      CHECK(AttackTypes(c) == types);
+      // Table 1, then the authors' code where the paper is silent.
+      const env::HighwayConfig& e = c.env.config;
+      CHECK(e.lanes_count == 5);
+      CHECK(e.vehicles_count == 19);
+      CHECK(e.simulation_frequency == 10);
+      CHECK(e.duration == 120.0);
+      CHECK(e.reward_function == "reference");
+      CHECK(e.speed_limit == 20.0);
+      CHECK(e.ego_target_speeds.size() == 7);
+      CHECK(e.observation.features.size() == 4);
+      CHECK(c.agent.updates == 200000);
+      CHECK(c.agent.replay_capacity == 4000);
+      CHECK(c.agent.warmup == 4000);
+      CHECK(c.agent.network.init == agents::InitScheme::kNormal);
+      CHECK(c.agent.network.hidden == std::vector<std::int64_t>{1024, 1024});
+      CHECK(c.agent.target_update == agents::TargetUpdateKind::kSoft);
+      CHECK(c.agent.target_update_every == 60);
+      CHECK(c.agent.tau == (algorithm == "ddqn" ? 0.1 : 0.01));
+      CHECK(c.agent.bootstrap_terminals);
+      CHECK(c.agent.epsilon.schedule == agents::EpsilonScheduleKind::kConstant);
+      CHECK(c.agent.epsilon.start == 0.1);
+    }
+  }
+}
+
 TEST_CASE("defaults: includes merge base first; --set overrides last", "[config]") {
   testing::TempDir dir;
   Write(dir.File("base.yaml"),
