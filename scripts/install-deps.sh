@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs FullCycle's build and run dependencies from Debian 12 packages (idempotent).
 # Run as root (or with sudo available). Does nothing when everything is already installed.
+# Usage: install-deps.sh [--slurm]   (--slurm: also Slurm and munge, for scripts/slurm-local.sh)
 set -euo pipefail
 
 packages=(
@@ -8,7 +9,14 @@ packages=(
   libtorch-dev libeigen3-dev libcli11-dev libspdlog-dev libyaml-cpp-dev catch2
   nlohmann-json3-dev
   libopenblas0-pthread  # LibTorch links libblas.so.3; the reference BLAS is 3-4x slower
+  gnuplot-nox           # fullcycle-report's PNG curves
 )
+
+case "${1:-}" in
+  "") ;;
+  --slurm) packages+=(slurm-wlm munge) ;;  # a one-node cluster for sweep.sh --slurm and its test
+  *) echo "install-deps: unknown option $1 (usage: install-deps.sh [--slurm])" >&2; exit 2 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

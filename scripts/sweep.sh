@@ -20,8 +20,8 @@ Options:
   --slurm        submit one Slurm job array instead (sbatch --array, one task per pending run)
                  plus a job that builds the report (DIR/report) once the array is done.
                  Options after --slurm that start with '-' go to both sbatch calls, in the
-                 --key=value form (e.g. --slurm --partition=short --time=02:00:00); end them
-                 with '--' if a config name starts with '-'.
+                 --key=value form (e.g. --slurm --partition=short --time=02:00:00), up to
+                 '--', a config or one of the options above.
   --report       (local) build the report in DIR/report when all runs have finished
   -h, --help     this text
 
@@ -37,7 +37,7 @@ die() {
 }
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-jobs="$(nproc)"
+jobs="$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)"  # nproc follows OMP_NUM_THREADS
 seeds_spec="0"
 out="runs/sweep"
 slurm=0
@@ -56,8 +56,12 @@ while (($#)); do
     --slurm)
       slurm=1
       shift
+      # sbatch options up to '--', a config, or one of this script's own options.
       while (($#)) && [[ "$1" == -* ]]; do
-        if [[ "$1" == "--" ]]; then shift; break; fi
+        case "$1" in
+          --) shift; configs+=("$@"); set --; break ;;
+          --jobs | --seeds | --out | --set | --report | --slurm | -h | --help) break ;;
+        esac
         sbatch_opts+=("$1")
         shift
       done
@@ -73,6 +77,7 @@ done
 
 # "0-2,7" -> 0 1 2 7
 seeds=()
+[[ -n "$seeds_spec" ]] || die "--seeds: empty list"
 IFS=',' read -r -a seed_items <<<"$seeds_spec"
 for item in "${seed_items[@]}"; do
   if [[ "$item" =~ ^([0-9]+)-([0-9]+)$ ]]; then

@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # The whole test suite from a fresh clone: installs what is missing, builds (warnings are errors),
-# runs every test. Usage: scripts/test.sh [extra ctest args]
+# runs every test, the Slurm sweep test on a local one-node cluster included (slurm-wlm, munge).
+# Usage: scripts/test.sh [extra ctest args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/install-deps.sh
+bash scripts/install-deps.sh --slurm
 bash scripts/build.sh ci
+jobs="$(nproc)"  # before the export: nproc follows OMP_NUM_THREADS
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
-ctest --preset ci -j "$(nproc)" "$@"
+ctest --preset ci -j "$jobs" "$@"

@@ -1,0 +1,109 @@
+#!/usr/bin/env bash
+# scripts/sweep.sh --slurm on a real one-node Slurm cluster (scripts/slurm-local.sh): the job
+# array runs every run, the dependent job builds the report, a second submission only reports.
+# Usage: slurm_sweep_test.sh BIN_DIR (holding fullcycle-train and fullcycle-report)
+# Exits 77 (skipped) when not root or Slurm and munge are not installed.
+set -euo pipefail
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+
+skip() {
+  echo "$test_name: SKIP: $*"
+  exit 77
+}
+
+[[ "$(id -u)" -eq 0 ]] || skip "needs root (a local Slurm cluster)"
+for tool in sbatch squeue scontrol slurmctld slurmd munged; do
+  command -v "$tool" >/dev/null || skip "$tool not found (scripts/install-deps.sh --slurm)"
+done
+
+init_test "$@"
+[[ -x "$bin/fullcycle-report" ]] || fail "$bin/fullcycle-report not found"
+cluster="$tmp/slurm"
+out="$tmp/sweep"
+# One deadline for all the waiting, well below ctest's TIMEOUT (a killed test cannot stop the
+# cluster).
+timeout_s="${SLURM_SWEEP_TEST_TIMEOUT:-300}"
+deadline=$((SECONDS + timeout_s))
+
+cleanup() {
+  [[ ! -d "$cluster" ]] || bash "$root/scripts/slurm-local.sh" stop "$cluster" || true
+}
+
+# Everything that helps to see why a job did not finish.
+diagnose() {
+  local f
+  squeue >&2 || true
+  scontrol -o show job >&2 || true
+  for f in "$out"/slurm/*.out "$out"/logs/*.log; do
+    [[ -f "$f" ]] || continue
+    echo "--- tail of $f" >&2
+    tail -n 20 "$f" >&2
+  done
+  echo "--- tail of $cluster/log/slurmctld.log" >&2
+  tail -n 30 "$cluster/log/slurmctld.log" >&2 || true
+}
+
+# job_states JOB: one "JobState ExitCode" line per job (per task for an array job).
+job_states() {
+  scontrol -o show job "$1" 2>/dev/null | sed -E 's/.* JobState=([A-Z_]+) .* ExitCode=([0-9:]+) .*/\1 \2/'
+}
+
+# wait_done JOB: waits until every task of JOB has ended; fails unless all COMPLETED with 0.
+wait_done() {
+  local job="$1" start=$SECONDS states=""
+  while ((SECONDS < deadline)); do
+    states="$(job_states "$job")"
+    [[ -n "$states" ]] && ! grep -qE '^(PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED)' <<<"$states" && break
+    sleep 0.5
+  done
+  if [[ -z "$states" ]] || grep -qv '^COMPLETED 0:0$' <<<"$states"; then
+    diagnose
+    fail "job $job did not complete (after $((SECONDS - start)) s, timeout ${timeout_s} s):" \
+      "$(tr '\n' ' ' <<<"${states:-unknown}")"
+  fi
+}
+
+# submit LOG: the sweep, with an sbatch option to check that those reach sbatch.
+submit() {
+  run_sweep "$1" 0 --seeds 0-1 --out "$out" "${tiny_sets[@]}" --slurm --time=00:10:00 -- \
+    "${tiny_configs[@]}"
+}
+
+# submitted_job LOG WHAT: the id sweep.sh printed for "submitted WHAT <id>".
+submitted_job() {
+  sed -nE "s/^sweep: submitted $2 ([0-9]+).*/\1/p" "$1"
+}
+
+start_time=$SECONDS
+step "starting a one-node cluster in $cluster"
+eval "$(bash "$root/scripts/slurm-local.sh" start "$cluster")"
+
+step "submitting 2 configs x 2 seeds"
+submit "$tmp/submit.log"
+array="$(submitted_job "$tmp/submit.log" "job array")"
+report="$(submitted_job "$tmp/submit.log" "report job")"
+[[ -n "$array" && -n "$report" ]] || { cat "$tmp/submit.log" >&2; fail "no job ids in the output"; }
+wait_done "$array"
+wait_done "$report"
+step "array $array and report job $report done after $((SECONDS - start_time)) s"
+
+[[ "$(job_states "$array" | wc -l)" -eq ${#tiny_runs[@]} ]] ||
+  fail "array $array has $(job_states "$array" | wc -l) tasks, expected ${#tiny_runs[@]}"
+for ((i = 0; i < ${#tiny_runs[@]}; ++i)); do
+  [[ -f "$out/slurm/task-$i.out" ]] || fail "$out/slurm/task-$i.out missing: task $i did not run under Slurm"
+done
+expect_finished "$out" "${tiny_runs[@]}"
+expect_in "$out/report/table.md" "${tiny_names[@]}"
+
+step "submitting again: nothing to run, only the report"
+touch "$tmp/mark"
+submit "$tmp/again.log"
+expect_in "$tmp/again.log" "4 already finished, 0 to run"
+! grep -q "submitted job array" "$tmp/again.log" || fail "a job array was submitted again"
+report="$(submitted_job "$tmp/again.log" "report job")"
+[[ -n "$report" ]] || { cat "$tmp/again.log" >&2; fail "no report job submitted"; }
+wait_done "$report"
+[[ "$out/report/table.md" -nt "$tmp/mark" ]] || fail "the second report job did not rewrite table.md"
+
+step "ok ($((SECONDS - start_time)) s)"
