@@ -52,6 +52,9 @@ int main(int argc, char** argv) {
   } catch (const fullcycle::lib::ReportError& e) {
     std::fprintf(stderr, "fullcycle-report: %s\n", e.what());
     return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fullcycle-report: %s\n", e.what());
+    return 1;
   }
   return 0;
 }

@@ -2,7 +2,6 @@
 // the native highway model's configuration.
 #include "env/config.h"
 
-#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstddef>
@@ -117,12 +116,7 @@ void ValidateRewards(const HighwayConfig& config, const Checker& check) {
   check.StrictlyIncreasing("reward_speed_range", config.reward_speed_range.data(),
                            config.reward_speed_range.size(), "[low, high] with low < high");
   check.Finite("correct_act_reward", config.correct_act_reward);
-  const auto& functions = RewardFunctionNames();
-  if (std::find(functions.begin(), functions.end(), config.reward_function) == functions.end()) {
-    check.Fail("reward_function",
-               "must be one of highway_env | reference, got \"" + config.reward_function + "\"");
-  }
-  const bool reference = config.reward_function == "reference";
+  const bool reference = config.reward_function == RewardFunction::kReference;
   const double best =
       config.high_speed_reward + (reference ? config.correct_act_reward : config.right_lane_reward);
   const char* best_terms = reference ? "high_speed_reward + correct_act_reward"
@@ -157,6 +151,18 @@ void ValidateModifiedConstants(const HighwayConfig& config, const Checker& check
 const std::vector<std::string>& RewardFunctionNames() {
   static const std::vector<std::string> names = {"highway_env", "reference"};
   return names;
+}
+
+std::string_view RewardFunctionName(RewardFunction function) {
+  return RewardFunctionNames()[static_cast<std::size_t>(function)];
+}
+
+std::optional<RewardFunction> RewardFunctionFromName(std::string_view name) {
+  const auto& names = RewardFunctionNames();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (names[i] == name) return static_cast<RewardFunction>(i);
+  }
+  return std::nullopt;
 }
 
 const std::vector<std::string>& PresetNames() {

@@ -20,6 +20,12 @@ class ConfigError : public std::invalid_argument {
 // Columns of the Kinematics observation (highway-env `Vehicle.to_dict` keys).
 enum class Feature { kPresence, kX, kY, kVx, kVy, kHeading, kCosH, kSinH };
 
+// Which per-step reward the env returns (key `reward_function`).
+enum class RewardFunction {
+  kHighwayEnv,  // "highway_env": highway-env's own reward
+  kReference,   // "reference": the FullCycle authors' reward (reference §2.5)
+};
+
 // Kinematics observation settings (highway-env `KinematicObservation`).
 struct ObservationConfig {
   int vehicles_count = 5;  // rows of the observation, the ego's row included
@@ -51,8 +57,9 @@ struct HighwayConfig {
   // reference: the FullCycle authors' per-step reward (reference §2.5): collision (0 off-road) +
   // high_speed_reward * scalar speed mapped by reward_speed_range + correct_act_reward if the
   // action is reasonable (no LANE_LEFT in the leftmost / LANE_RIGHT in the rightmost target lane),
-  // rescaled from [collision_reward, high_speed_reward + correct_act_reward] to [0, 1].
-  std::string reward_function = "highway_env";
+  // rescaled from [collision_reward, high_speed_reward + correct_act_reward] to [0, 1] when
+  // normalize_reward is true.
+  RewardFunction reward_function = RewardFunction::kHighwayEnv;
   double correct_act_reward = 0.5;  // reference reward: weight of a reasonable action
   bool offroad_terminal = false;    // terminate when the ego leaves the road
   bool traffic_collisions = true;   // false: only pairs with the ego collide (highway-fast-v0)
@@ -70,8 +77,10 @@ struct HighwayConfig {
   int FramesPerStep() const { return simulation_frequency / policy_frequency; }
 };
 
-// The allowed values of `reward_function`, in a fixed order ("highway_env", "reference").
+// `reward_function` spellings: all of them in enum order, one's name, and the value of a name.
 const std::vector<std::string>& RewardFunctionNames();
+std::string_view RewardFunctionName(RewardFunction function);
+std::optional<RewardFunction> RewardFunctionFromName(std::string_view name);
 
 // The names of the presets, in a fixed order ("highway-v0", "highway-fast-v0").
 const std::vector<std::string>& PresetNames();

@@ -165,7 +165,7 @@ StepResult HighwayEnv::Step(int action) {
   StepResult result;
   result.obs = Observe();
   result.info = MakeInfo(action);
-  result.reward = config_.reward_function == "reference"
+  result.reward = config_.reward_function == RewardFunction::kReference
                       ? ComputeReferenceReward(result.info, target_lane_before)
                       : ComputeReward(result.info.rewards);
   result.clean_reward = result.reward;

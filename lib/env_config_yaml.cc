@@ -8,6 +8,19 @@
 
 namespace fullcycle::lib {
 
+// The reward function by its name.
+template <>
+struct YamlCodec<env::RewardFunction> {
+  static env::RewardFunction Read(const YAML::Node& node, const YamlPath& path) {
+    const std::string name = YamlCodec<std::string>::Read(node, path);
+    if (const auto function = env::RewardFunctionFromName(name)) return *function;
+    path.Fail("unknown value \"" + name + "\"; allowed: " + JoinNames(env::RewardFunctionNames()));
+  }
+  static Json Write(env::RewardFunction function) {
+    return std::string(env::RewardFunctionName(function));
+  }
+};
+
 // Observation features by their highway-env names.
 template <>
 struct YamlCodec<env::Feature> {

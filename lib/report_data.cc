@@ -156,7 +156,10 @@ RunRecord ReadRun(const fs::path& dir) {
     run.summary = ReadSummary(dir / "summary.csv");
     run.episodes = ReadEpisodes(dir / "episodes.csv");
   } else {
+    // A run that failed before training wrote its error only to the sweep's log of the run.
     run.last_log_line = LastLine(dir / "train.log");
+    const fs::path sweep_log = dir.parent_path() / "logs" / (dir.filename().string() + ".log");
+    if (fs::exists(sweep_log)) run.last_log_line = LastLine(sweep_log);
   }
   return run;
 }

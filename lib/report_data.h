@@ -44,8 +44,10 @@ struct RunRecord {
   std::string algorithm;            // dqn | double_dqn | dueling_dqn
   std::string setting;              // none | reward | observation | action | fullcycle | custom:...
   std::int64_t updates_budget = 0;  // agent.updates of the config
-  std::optional<RunSummary> summary;   // empty: unfinished (no summary.csv)
-  std::string last_log_line;           // train.log's last line (for unfinished runs)
+  std::optional<RunSummary> summary;  // empty: unfinished (no summary.csv)
+  // For unfinished runs: the last line of the sweep's log of the run (DIR/../logs/<dir>.log),
+  // else of train.log.
+  std::string last_log_line;
   std::vector<EpisodePoint> episodes;  // post-warm-up episodes, in order
 };
 
@@ -82,7 +84,7 @@ struct MeanCi {
 };
 MeanCi MeanAndCi(const std::vector<double>& values);
 
-// Two-sided 97.5% quantile of Student's t with `dof` degrees of freedom (dof >= 1).
+// The 0.975 quantile (two-sided 95%) of Student's t with `dof` degrees of freedom (dof >= 1).
 double StudentT975(std::size_t dof);
 
 // One cell of the table: the finished runs of an (algorithm, setting) pair.

@@ -103,8 +103,9 @@ void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, C
   if (budgets.size() > 1) md << " (**mixed budgets in one table**)";
   md << ".\n\n"
      << "Ours: mean ± 95% confidence half-width over seeds (Student t; no interval with one "
-        "seed); `—` no finished run; FSE averages the seeds with a success (k/n when not all), "
-        "`none` if no seed had one. Paper: Table 2 of the FullCycle paper. ASP is in m/s (the "
+        "seed); `—` no finished run; FSE averages only the seeds with a success (k/n when not "
+        "all, so it is conditional on success), `none` if no seed had one. Paper: Table 2 of the "
+        "FullCycle paper. ASP is in m/s (the "
         "paper's column says km/h, but the authors' code reports m/s).\n\n";
   md << "| Setting | |";
   for (const auto& a : algorithms) {
@@ -140,6 +141,17 @@ void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, C
       md << (i ? ", " : "") << cell.finished[i]->name << " seed " << cell.finished[i]->seed;
     }
     md << ")\n";
+    std::set<std::string> cell_names;
+    std::set<std::int64_t> cell_budgets;
+    for (const RunRecord* run : cell.finished) {
+      cell_names.insert(run->name);
+      cell_budgets.insert(run->updates_budget);
+    }
+    if (cell_names.size() > 1 || cell_budgets.size() > 1) {
+      md << "  - **pools " << cell_names.size() << " configs and " << cell_budgets.size()
+         << " update budgets**: report them from separate directories to compare like with "
+            "like\n";
+    }
     std::set<std::uint64_t> cell_seeds;
     for (const RunRecord* run : cell.finished) {
       if (!cell_seeds.insert(run->seed).second) {
@@ -377,6 +389,10 @@ ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOption
   std::error_code error;
   fs::create_directories(options.out_dir, error);
   if (error) throw ReportError(options.out_dir.string() + ": cannot create: " + error.message());
+  // Nothing stale from an earlier report: the curves and figure are rewritten from scratch.
+  fs::remove_all(options.out_dir / "curves", error);
+  fs::remove(options.out_dir / "fig4.png", error);
+  fs::remove(options.out_dir / "gnuplot.log", error);
   const auto cells = GroupRuns(runs);
   const std::vector<std::string> missing = MissingRuns(runs);
   ReportSummary summary;

@@ -75,16 +75,23 @@ done
 ((${#configs[@]})) || die "no CONFIG given (see --help)"
 [[ "$jobs" =~ ^[1-9][0-9]*$ ]] || die "--jobs: expected a positive integer, got '$jobs'"
 
-# "0-2,7" -> 0 1 2 7
+# "0-2,7" -> 0 1 2 7 (each seed once)
 seeds=()
+declare -A seen_seed=()
+add_seed() {
+  if [[ -z "${seen_seed[$1]:-}" ]]; then
+    seen_seed[$1]=1
+    seeds+=("$1")
+  fi
+}
 [[ -n "$seeds_spec" ]] || die "--seeds: empty list"
 IFS=',' read -r -a seed_items <<<"$seeds_spec"
 for item in "${seed_items[@]}"; do
   if [[ "$item" =~ ^([0-9]+)-([0-9]+)$ ]]; then
     ((BASH_REMATCH[1] <= BASH_REMATCH[2])) || die "--seeds: empty range '$item'"
-    for ((s = BASH_REMATCH[1]; s <= BASH_REMATCH[2]; ++s)); do seeds+=("$s"); done
+    for ((s = BASH_REMATCH[1]; s <= BASH_REMATCH[2]; ++s)); do add_seed "$((10#$s))"; done
   elif [[ "$item" =~ ^[0-9]+$ ]]; then
-    seeds+=("$item")
+    add_seed "$((10#$item))"
   else
     die "--seeds: expected numbers and ranges like 0,1,2 or 0-4, got '$seeds_spec'"
   fi
@@ -120,6 +127,15 @@ bin="$(cd "$bin" && pwd)"
 
 mkdir -p "$out/logs"
 out="$(cd "$out" && pwd)"
+exec 9>"$out/.sweep.lock"
+flock -n 9 || die "another sweep is using $out (lock $out/.sweep.lock)"
+
+# What makes a run: its config, seed and overrides (kept in logs/<run>.settings, to notice a
+# finished run that another command made).
+run_settings() {
+  printf '%q ' "$@" "${sets[@]}"
+  echo
+}
 
 # The task list: "config<TAB>seed<TAB>run name", finished runs left out.
 names=()
@@ -137,9 +153,15 @@ for config in "${config_paths[@]}"; do
   for seed in "${seeds[@]}"; do
     name="$stem-$seed"
     total=$((total + 1))
+    settings="$out/logs/$name.settings"
     if [[ -f "$out/$name/summary.csv" ]]; then
       finished=$((finished + 1))
+      if [[ -f "$settings" && "$(cat "$settings")" != "$(run_settings "$config" "$seed")" ]]; then
+        echo "sweep: warning: $name finished with other settings ($(cat "$settings")); kept" \
+          "as is (delete $out/$name to run it again)" >&2
+      fi
     else
+      run_settings "$config" "$seed" >"$settings"
       printf '%s\t%s\t%s\n' "$config" "$seed" "$name" >>"$tasks.tmp"
       names+=("$name")
     fi
@@ -152,7 +174,7 @@ echo "sweep: $total runs in $out ($finished already finished, $pending to run)"
 # The command of one run, as a shell-quoted string (shared by the local and Slurm paths).
 run_command() {
   local config="$1" seed="$2" name="$3"
-  printf 'OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 %q --config %q --seed %q --out %q' \
+  printf 'exec env OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 %q --config %q --seed %q --out %q' \
     "$bin/fullcycle-train" "$config" "$seed" "$out/$name"
   local arg
   for arg in "${sets[@]}"; do printf ' %q' "$arg"; done
@@ -165,28 +187,30 @@ report_command() {
 
 if ((slurm)); then
   command -v sbatch >/dev/null || die "--slurm: sbatch not found (is Slurm installed?)"
-  mkdir -p "$out/slurm"
+  # Each submission has its own directory, so a later one never changes an earlier one's tasks.
+  sub="$out/slurm/$(date -u +%Y%m%dT%H%M%S)-$$"
+  mkdir -p "$sub"
   array_job=""
   if ((pending)); then
     # One line per task; task i runs line i+1.
-    : >"$out/slurm/commands.txt"
     while IFS=$'\t' read -r config seed name; do
-      run_command "$config" "$seed" "$name" >>"$out/slurm/commands.txt"
+      run_command "$config" "$seed" "$name" >>"$sub/commands.txt"
     done <"$tasks"
-    cat >"$out/slurm/task.sh" <<EOF
+    cat >"$sub/task.sh" <<EOF
 #!/usr/bin/env bash
 # One run of the sweep: line SLURM_ARRAY_TASK_ID + 1 of commands.txt.
 set -euo pipefail
-line="\$(sed -n "\$((SLURM_ARRAY_TASK_ID + 1))p" $(printf '%q' "$out/slurm/commands.txt"))"
+line="\$(sed -n "\$((SLURM_ARRAY_TASK_ID + 1))p" $(printf '%q' "$sub/commands.txt"))"
+[[ -n "\$line" ]] || { echo "no command for task \$SLURM_ARRAY_TASK_ID" >&2; exit 1; }
 eval "\$line"
 EOF
     array_job="$(sbatch --parsable --job-name=fullcycle-sweep --cpus-per-task=1 \
-      --array="0-$((pending - 1))" --output="$out/slurm/task-%a.out" "${sbatch_opts[@]}" \
-      "$out/slurm/task.sh")"
+      --array="0-$((pending - 1))" --output="$sub/task-%a.out" "${sbatch_opts[@]}" \
+      "$sub/task.sh")"
     array_job="${array_job%%;*}"
     echo "sweep: submitted job array $array_job ($pending tasks)"
   fi
-  cat >"$out/slurm/report.sh" <<EOF
+  cat >"$sub/report.sh" <<EOF
 #!/usr/bin/env bash
 # Builds the sweep's report once the array is done (finished or not: missing runs are listed).
 set -euo pipefail
@@ -195,8 +219,8 @@ EOF
   dependency=()
   [[ -n "$array_job" ]] && dependency=(--dependency="afterany:$array_job")
   report_job="$(sbatch --parsable --job-name=fullcycle-report --cpus-per-task=1 \
-    --output="$out/slurm/report.out" "${dependency[@]}" "${sbatch_opts[@]}" \
-    "$out/slurm/report.sh")"
+    --output="$sub/report.out" "${dependency[@]}" "${sbatch_opts[@]}" \
+    "$sub/report.sh")"
   report_job="${report_job%%;*}"
   echo "sweep: submitted report job $report_job -> $out/report"
   exit 0
@@ -220,9 +244,10 @@ run_state() {
 progress() {
   local states="" pid
   for pid in "${!running[@]}"; do states+=" [$(run_state "${running[$pid]}")]"; done
-  printf 'sweep: %d/%d finished, %d failed, %d running%s, %s elapsed\n' \
+  local t=$((SECONDS - start_time))
+  printf 'sweep: %d/%d finished, %d failed, %d running%s, %d:%02d:%02d elapsed\n' \
     $((finished + done_count)) "$total" "${#failed[@]}" "${#running[@]}" "$states" \
-    "$(date -u -d "@$((SECONDS - start_time))" +%H:%M:%S)"
+    $((t / 3600)) $((t / 60 % 60)) $((t % 60))
 }
 
 # Waits for a run to end (printing the summary every $tick s meanwhile) and records it.
@@ -253,7 +278,7 @@ reap_one() {
   done
 }
 
-trap 'echo "sweep: interrupted; run the same command again to resume" >&2; kill ${!running[*]} $ticker 2>/dev/null; exit 130' INT TERM
+trap 'echo "sweep: interrupted; run the same command again to resume" >&2; kill ${!running[*]} $ticker 2>/dev/null || true; wait; exit 130' INT TERM
 
 while IFS=$'\t' read -r config seed name; do
   while ((${#running[@]} >= jobs)); do reap_one; done

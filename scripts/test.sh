@@ -6,6 +6,6 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh --slurm
 bash scripts/build.sh ci
-jobs="$(nproc)"  # before the export: nproc follows OMP_NUM_THREADS
+jobs="$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)"  # nproc follows OMP_NUM_THREADS
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 ctest --preset ci -j "$jobs" "$@"

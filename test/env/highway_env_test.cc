@@ -147,7 +147,7 @@ double HandReferenceReward(const StepResult& r, bool reasonable) {
 
 TEST_CASE("the reference reward: speed, reasonable-action bonus and crash", "[env][reward]") {
   HighwayConfig c = PaperRoad();
-  c.reward_function = "reference";
+  c.reward_function = RewardFunction::kReference;
   c.high_speed_reward = 0.5;
   c.initial_lane_id = 0;
   c.vehicles_count = 1;
@@ -160,7 +160,7 @@ TEST_CASE("the reference reward: speed, reasonable-action bonus and crash", "[en
   r = e.Step(kLaneRight);
   CHECK(r.reward == Approx(HandReferenceReward(r, true)).margin(1e-12));
   CHECK(r.reward != Approx(HandReferenceReward(r, false)).margin(1e-3));
-  // A crash costs collision_reward but keeps the speed and reasonable terms (0.375 at 25 m/s).
+  // A crash costs collision_reward but keeps the speed and reasonable terms (0.354 at 25 m/s).
   EnvState state = e.state();
   state.vehicles[1].x = state.vehicles[0].x + 3.0;
   state.vehicles[1].y = state.vehicles[0].y;

@@ -244,7 +244,7 @@ TEST_CASE("out-of-range values name the key and the allowed range", "[config]") 
       {"traffic_spawn_speed: -1", "env.traffic_spawn_speed: must be >= 0, got -1"},
       {"spawn_spacing_base: .nan", "env.spawn_spacing_base: must be a finite number, got nan"},
       {"reward_function: capped",
-       "env.reward_function: must be one of highway_env | reference, got \"capped\""},
+       "env.reward_function: unknown value \"capped\"; allowed: highway_env, reference"},
       {"reward_function: reference\ncollision_reward: 1\nhigh_speed_reward: 0.5",
        "env.collision_reward: must differ from high_speed_reward + correct_act_reward (1) when "
        "normalize_reward is true (the reward is rescaled by their difference), got 1"},

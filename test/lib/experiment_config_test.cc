@@ -72,7 +72,7 @@ TEST_CASE("configs/paper: one config per Table 2 cell, the authors' settings", "
       CHECK(e.vehicles_count == 19);
       CHECK(e.simulation_frequency == 10);
       CHECK(e.duration == 120.0);
-      CHECK(e.reward_function == "reference");
+      CHECK(e.reward_function == env::RewardFunction::kReference);
       CHECK(e.speed_limit == 20.0);
       CHECK(e.ego_target_speeds.size() == 7);
       CHECK(e.observation.features.size() == 4);

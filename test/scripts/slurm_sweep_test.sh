@@ -35,7 +35,7 @@ diagnose() {
   local f
   squeue >&2 || true
   scontrol -o show job >&2 || true
-  for f in "$out"/slurm/*.out "$out"/logs/*.log; do
+  for f in "$out"/slurm/*/*.out "$out"/logs/*.log; do
     [[ -f "$f" ]] || continue
     echo "--- tail of $f" >&2
     tail -n 20 "$f" >&2
@@ -91,7 +91,8 @@ step "array $array and report job $report done after $((SECONDS - start_time)) s
 [[ "$(job_states "$array" | wc -l)" -eq ${#tiny_runs[@]} ]] ||
   fail "array $array has $(job_states "$array" | wc -l) tasks, expected ${#tiny_runs[@]}"
 for ((i = 0; i < ${#tiny_runs[@]}; ++i)); do
-  [[ -f "$out/slurm/task-$i.out" ]] || fail "$out/slurm/task-$i.out missing: task $i did not run under Slurm"
+  compgen -G "$out/slurm/*/task-$i.out" >/dev/null ||
+    fail "$out/slurm/*/task-$i.out missing: task $i did not run under Slurm"
 done
 expect_finished "$out" "${tiny_runs[@]}"
 expect_in "$out/report/table.md" "${tiny_names[@]}"

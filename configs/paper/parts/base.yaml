@@ -1,6 +1,6 @@
 # Settings shared by every cell of the paper's Table 2. Numbers from the paper's Table 1; where
 # the paper is silent, the FullCycle authors' code (docs: ../shared reference, cited as "ref §").
-seed: 0
+seed: 0                           # the run seed (sweep.sh --seeds overrides it); ref §6 uses 2
 env:
   preset: highway-v0              # ref §3.1: the scripts make highway-v0
   lanes_count: 5                  # Table 1 lanes_count
@@ -8,7 +8,8 @@ env:
   simulation_frequency: 10        # Table 1 simu_freq [Hz]
   policy_frequency: 1             # ref §3.2: one action per second
   duration: 120                   # ref §3.2: 120-step episodes
-  reward_speed_range: [20, 32]    # Table 1 reward_speed [m/s]
+  reward_speed_range: [20, 32]    # Table 1 reward_speed [m/s]; Table 1 punish_speed [16, 22] is
+                                  # declared but unused by the authors (ref §2.5): no key
   collision_reward: -1            # ref §3.2
   high_speed_reward: 0.5          # ref §3.2
   reward_function: reference      # ref §2.5: the scripts' per-step reward, mapped to [0, 1]
@@ -44,4 +45,6 @@ agent:
     schedule: constant            # ref §2.4: epsilon is never changed
     start: 0.1                    # ref §2.1: e = 0.1
 run:
-  success_rule: paper             # paper §4.2: time limit reached, no crash, no unreasonable act
+  # paper §4.2: time limit reached, no crash, no unreasonable action. The authors' code instead
+  # ends an episode as a success once the road ahead is clear (ref §5): success_rule: clear_road.
+  success_rule: paper
