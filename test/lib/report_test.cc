@@ -1,6 +1,7 @@
 // fullcycle-report's data and outputs: run discovery, attack settings, statistics, the paper's
 // values, missing runs, curves and the written files.
 #include <catch2/catch.hpp>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -170,6 +171,30 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   CHECK_THAT(gp, Catch::Contains("'curves/dqn_none.dat' using 1:2"));
   CHECK_THAT(gp, Catch::Contains("set output 'fig4.png'"));
   CHECK(summary.pngs.empty());
+}
+
+TEST_CASE("with gnuplot, the report draws every panel and fig4.png", "[report][gnuplot]") {
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    WARN("gnuplot not installed: PNGs not checked");
+    return;
+  }
+  testing::TempDir tmp;
+  const fs::path sweep = MakeSweep(tmp);
+  ReportOptions options;
+  options.out_dir = tmp.File("report");
+  options.inputs = {sweep.string()};
+  WriteText(options.out_dir / "curves" / "stale.dat", "from an older report\n");
+  const auto summary = WriteReport(FindRuns({sweep}), options);
+  INFO(summary.plot_problem);
+  CHECK(summary.plot_problem.empty());
+  // One finished cell (DQN): reward, loss and speed panels, and the combined figure.
+  REQUIRE(summary.pngs.size() == 4);
+  for (const fs::path& png : summary.pngs) {
+    INFO(png.string());
+    REQUIRE(fs::exists(png));
+    CHECK(ReadText(png).substr(1, 3) == "PNG");
+  }
+  CHECK_FALSE(fs::exists(options.out_dir / "curves" / "stale.dat"));
 }
 
 }  // namespace
