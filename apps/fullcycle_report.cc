@@ -37,11 +37,12 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::filesystem::path> dirs(inputs.begin(), inputs.end());
     const auto runs = fullcycle::lib::FindRuns(dirs);
-    const auto summary = fullcycle::lib::WriteReport(runs, options);
+    const auto gaps = fullcycle::lib::FindSweepGaps(dirs);
+    const auto summary = fullcycle::lib::WriteReport(runs, options, gaps);
     std::printf(
-        "report: %zu runs (%zu finished, %zu unfinished), %zu missing from the paper grid "
-        "-> %s\n",
-        summary.runs, summary.finished, summary.unfinished, summary.missing,
+        "report: %zu runs (%zu finished, %zu unfinished, %zu failed without a run directory), "
+        "%zu missing from the paper grid -> %s\n",
+        summary.runs, summary.finished, summary.unfinished, summary.failed, summary.missing,
         (options.out_dir / "table.md").string().c_str());
     if (!summary.plot_problem.empty()) {
       std::fprintf(stderr, "report: no PNGs: %s\n", summary.plot_problem.c_str());

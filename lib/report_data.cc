@@ -188,6 +188,25 @@ std::vector<RunRecord> FindRuns(const std::vector<fs::path>& inputs) {
   return runs;
 }
 
+std::vector<SweepGap> FindSweepGaps(const std::vector<fs::path>& inputs) {
+  std::vector<SweepGap> gaps;
+  for (const fs::path& input : inputs) {
+    const fs::path logs = input / "logs";
+    if (!fs::is_directory(logs)) continue;
+    std::vector<std::string> runs;
+    for (const auto& entry : fs::directory_iterator(logs)) {
+      if (entry.path().extension() != ".settings") continue;
+      const std::string run = entry.path().stem().string();
+      if (!fs::exists(input / run / "config.yaml")) runs.push_back(run);
+    }
+    std::sort(runs.begin(), runs.end());
+    for (const std::string& run : runs) {
+      gaps.push_back({run, LastLine(logs / (run + ".log"))});
+    }
+  }
+  return gaps;
+}
+
 const std::vector<std::string>& PaperAlgorithms() {
   static const std::vector<std::string> names = {"dqn", "double_dqn", "dueling_dqn"};
   return names;

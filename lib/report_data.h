@@ -62,6 +62,14 @@ RunRecord ReadRun(const std::filesystem::path& dir);
 // that do (one level, sorted by name). Throws ReportError for an input with no run at all.
 std::vector<RunRecord> FindRuns(const std::vector<std::filesystem::path>& inputs);
 
+// A run a scripts/sweep.sh directory launched (DIR/logs/<run>.settings) that left no run
+// directory: it failed before training (a bad config, a crash) or never started.
+struct SweepGap {
+  std::string run;            // the run's name in the sweep, e.g. dqn_none-2
+  std::string last_log_line;  // of DIR/logs/<run>.log
+};
+std::vector<SweepGap> FindSweepGaps(const std::vector<std::filesystem::path>& inputs);
+
 // The paper's Table 2 labels, in its order.
 const std::vector<std::string>& PaperAlgorithms();  // dqn, double_dqn, dueling_dqn
 const std::vector<std::string>& PaperSettings();    // none, reward, observation, action, fullcycle

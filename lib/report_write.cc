@@ -79,7 +79,8 @@ std::string PaperText(const std::string& algorithm, const std::string& setting,
 }
 
 void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, CellRuns>& cells,
-                   const std::vector<std::string>& missing, const ReportOptions& options) {
+                   const std::vector<std::string>& missing, const std::vector<SweepGap>& gaps,
+                   const ReportOptions& options) {
   std::ofstream md = OpenOut(options.out_dir / "table.md");
   const auto algorithms = NamesInOrder<&CellKey::first>(cells, PaperAlgorithms());
   const auto settings = NamesInOrder<&CellKey::second>(cells, PaperSettings());
@@ -158,6 +159,12 @@ void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, C
         md << "  - **seed " << run->seed << " appears more than once** (`" << run->dir.string()
            << "`): the same run in two inputs?\n";
       }
+    }
+  }
+  if (!gaps.empty()) {
+    md << "\n## Failed sweep runs (launched, no run directory)\n\n";
+    for (const SweepGap& gap : gaps) {
+      md << "- " << gap.run << ": last log line: `" << gap.last_log_line << "`\n";
     }
   }
   if (!missing.empty()) {
@@ -385,7 +392,8 @@ std::vector<EpisodePoint> CellCurve(const CellRuns& cell, int window) {
   return smooth;
 }
 
-ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOptions& options) {
+ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOptions& options,
+                          const std::vector<SweepGap>& gaps) {
   std::error_code error;
   fs::create_directories(options.out_dir, error);
   if (error) throw ReportError(options.out_dir.string() + ": cannot create: " + error.message());
@@ -399,7 +407,8 @@ ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOption
   summary.runs = runs.size();
   for (const RunRecord& run : runs) (run.summary ? summary.finished : summary.unfinished)++;
   summary.missing = missing.size();
-  WriteMarkdown(runs, cells, missing, options);
+  summary.failed = gaps.size();
+  WriteMarkdown(runs, cells, missing, gaps, options);
   WriteTableCsv(cells, options.out_dir / "table.csv");
   WriteRunsCsv(runs, options.out_dir / "runs.csv");
   WriteCurves(cells, options, summary);

@@ -23,6 +23,7 @@ struct ReportSummary {
   std::size_t finished = 0;
   std::size_t unfinished = 0;
   std::size_t missing = 0;  // (cell, seed) pairs of the paper grid with no run directory
+  std::size_t failed = 0;   // runs a sweep launched that left no run directory
   std::vector<std::filesystem::path> pngs;
   std::string plot_problem;  // why no PNGs were made (empty when they were)
 };
@@ -35,7 +36,9 @@ std::vector<std::string> MissingRuns(const std::vector<RunRecord>& runs);
 // trailing moving average of `window` episodes.
 std::vector<EpisodePoint> CellCurve(const CellRuns& cell, int window);
 
-// Writes table.md, table.csv, runs.csv, curves/*.dat, fig4.gp and (with gnuplot) the PNGs.
-ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOptions& options);
+// Writes table.md, table.csv, runs.csv, curves/*.dat, fig4.gp and (with gnuplot) the PNGs;
+// `gaps` (runs a sweep launched that left no run directory) are listed in table.md.
+ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOptions& options,
+                          const std::vector<SweepGap>& gaps = {});
 
 }  // namespace fullcycle::lib

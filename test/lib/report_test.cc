@@ -53,6 +53,10 @@ fs::path MakeSweep(const testing::TempDir& tmp) {
   MakeRun(sweep / "a-0", "dqn", " []", 0, 10.0, "3");
   MakeRun(sweep / "a-1", "dqn", " []", 1, 20.0);
   MakeRun(sweep / "b-0", "dueling_dqn", "\n  - type: \"reward\"", 0, -1.0);
+  // A run the sweep launched that failed before it made its directory.
+  WriteText(sweep / "logs" / "c-0.settings", "c.yaml 0\n");
+  WriteText(sweep / "logs" / "c-0.log", "c.yaml: agent.lr: must be > 0, got -1\n");
+  WriteText(sweep / "logs" / "a-0.settings", "a.yaml 0\n");
   return sweep;
 }
 
@@ -150,7 +154,11 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   options.out_dir = tmp.File("report");
   options.inputs = {sweep.string()};
   options.plots = false;
-  const auto summary = WriteReport(FindRuns({sweep}), options);
+  const auto gaps = FindSweepGaps({sweep});
+  REQUIRE(gaps.size() == 1);  // a-0 has its run directory
+  CHECK(gaps[0].run == "c-0");
+  const auto summary = WriteReport(FindRuns({sweep}), options, gaps);
+  CHECK(summary.failed == 1);
   CHECK(summary.finished == 2);
   CHECK(summary.unfinished == 1);
   CHECK(summary.missing == 27);
@@ -160,6 +168,7 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   CHECK_THAT(md, Catch::Contains("|  | paper | 40.33 | 125 | 30.36 | 93.67 | 43.92 |"));
   CHECK_THAT(md, Catch::Contains("DuDQN x Action Attack, seed 1"));
   CHECK_THAT(md, Catch::Contains("## Unfinished runs"));
+  CHECK_THAT(md, Catch::Contains("- c-0: last log line: `c.yaml: agent.lr: must be > 0, got -1`"));
   CHECK_THAT(md, Catch::Contains("b-0`: last log line: `1/500 updates (0.2%)`"));
   const std::string csv = ReadText(options.out_dir / "table.csv");
   CHECK_THAT(csv, Catch::Contains("dqn,none,fse,2,1,3.0,,125.0\n"));

@@ -49,25 +49,30 @@ job_states() {
   scontrol -o show job "$1" 2>/dev/null | sed -E 's/.* JobState=([A-Z_]+) .* ExitCode=([0-9:]+) .*/\1 \2/'
 }
 
-# wait_done JOB: waits until every task of JOB has ended; fails unless all COMPLETED with 0.
+# wait_done JOB [FAILED]: waits until every task of JOB has ended; fails unless all but FAILED
+# (default 0) of them COMPLETED with 0 and those FAILED.
 wait_done() {
-  local job="$1" start=$SECONDS states=""
+  local job="$1" failed="${2:-0}" start=$SECONDS states=""
   while ((SECONDS < deadline)); do
     states="$(job_states "$job")"
     [[ -n "$states" ]] && ! grep -qE '^(PENDING|RUNNING|CONFIGURING|COMPLETING|SUSPENDED)' <<<"$states" && break
     sleep 0.5
   done
-  if [[ -z "$states" ]] || grep -qv '^COMPLETED 0:0$' <<<"$states"; then
+  local ok bad
+  ok="$(grep -c '^COMPLETED 0:0$' <<<"$states")" || true
+  bad="$(grep -c '^FAILED ' <<<"$states")" || true
+  if [[ -z "$states" ]] || ((bad != failed || ok + bad != $(wc -l <<<"$states"))); then
     diagnose
-    fail "job $job did not complete (after $((SECONDS - start)) s, timeout ${timeout_s} s):" \
-      "$(tr '\n' ' ' <<<"${states:-unknown}")"
+    fail "job $job: expected $failed failed task(s) and the rest completed (after" \
+      "$((SECONDS - start)) s, timeout ${timeout_s} s): $(tr '\n' ' ' <<<"${states:-unknown}")"
   fi
 }
 
-# submit LOG: the sweep, with an sbatch option to check that those reach sbatch.
+# submit LOG CONFIG...: the sweep, with an sbatch option to check that those reach sbatch.
 submit() {
-  run_sweep "$1" 0 --seeds 0-1 --out "$out" "${tiny_sets[@]}" --slurm --time=00:10:00 -- \
-    "${tiny_configs[@]}"
+  local log="$1"
+  shift
+  run_sweep "$log" 0 --seeds 0-1 --out "$out" "${tiny_sets[@]}" --slurm --time=00:10:00 -- "$@"
 }
 
 # submitted_job LOG WHAT: the id sweep.sh printed for "submitted WHAT <id>".
@@ -79,27 +84,32 @@ start_time=$SECONDS
 step "starting a one-node cluster in $cluster"
 eval "$(bash "$root/scripts/slurm-local.sh" start "$cluster")"
 
-step "submitting 2 configs x 2 seeds"
-submit "$tmp/submit.log"
+# A config that fails in its tasks (a bad learning rate): the report job must still run.
+printf 'defaults: %s\nname: bad\nagent:\n  lr: -1\n' "$root/configs/smoke.yaml" >"$tmp/bad.yaml"
+
+step "submitting 3 configs x 2 seeds, one config failing"
+submit "$tmp/submit.log" "${tiny_configs[@]}" "$tmp/bad.yaml"
 array="$(submitted_job "$tmp/submit.log" "job array")"
 report="$(submitted_job "$tmp/submit.log" "report job")"
 [[ -n "$array" && -n "$report" ]] || { cat "$tmp/submit.log" >&2; fail "no job ids in the output"; }
-wait_done "$array"
+wait_done "$array" 2
 wait_done "$report"
 step "array $array and report job $report done after $((SECONDS - start_time)) s"
 
-[[ "$(job_states "$array" | wc -l)" -eq ${#tiny_runs[@]} ]] ||
-  fail "array $array has $(job_states "$array" | wc -l) tasks, expected ${#tiny_runs[@]}"
-for ((i = 0; i < ${#tiny_runs[@]}; ++i)); do
+tasks=$((${#tiny_runs[@]} + 2))
+[[ "$(job_states "$array" | wc -l)" -eq $tasks ]] ||
+  fail "array $array has $(job_states "$array" | wc -l) tasks, expected $tasks"
+for ((i = 0; i < tasks; ++i)); do
   compgen -G "$out/slurm/*/task-$i.out" >/dev/null ||
     fail "$out/slurm/*/task-$i.out missing: task $i did not run under Slurm"
 done
 expect_finished "$out" "${tiny_runs[@]}"
 expect_in "$out/report/table.md" "${tiny_names[@]}"
+expect_in "$out/report/table.md" "## Failed sweep runs" "- bad-0: last log line:" "agent.lr"
 
 step "submitting again: nothing to run, only the report"
 touch "$tmp/mark"
-submit "$tmp/again.log"
+submit "$tmp/again.log" "${tiny_configs[@]}"
 expect_in "$tmp/again.log" "4 already finished, 0 to run"
 ! grep -q "submitted job array" "$tmp/again.log" || fail "a job array was submitted again"
 report="$(submitted_job "$tmp/again.log" "report job")"
