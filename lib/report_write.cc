@@ -301,24 +301,30 @@ void WriteCurves(const std::map<CellKey, CellRuns>& cells, const ReportOptions& 
     }
     return line + "\n";
   };
-  for (const auto& [algorithm, entries] : files) {
+  // Columns in Table 2's order; the loss on a log scale (its first episodes are orders larger).
+  std::vector<std::string> algorithms;
+  for (const auto& name : NamesInOrder<&CellKey::first>(cells, PaperAlgorithms())) {
+    if (files.count(name)) algorithms.push_back(name);
+  }
+  auto panel = [&](const std::string& algorithm, const char* const* metric, const char* ylabel) {
+    gp << "set title '" << AlgorithmLabel(algorithm) << ": " << metric[2] << "'\nset ylabel '"
+       << ylabel << "'\n"
+       << (std::string(metric[0]) == "loss" ? "set logscale y\n" : "unset logscale y\n")
+       << plot_line(algorithm, std::stoi(metric[1]));
+  };
+  for (const auto& algorithm : algorithms) {
     for (const auto& metric : metrics) {
       const std::string png = "curves/" + algorithm + "_" + metric[0] + ".png";
-      gp << "set terminal " << terminal << " size 800,500\nset output '" << png << "'\n"
-         << "set title '" << AlgorithmLabel(algorithm) << ": " << metric[2] << "'\nset ylabel '"
-         << metric[2] << "'\n"
-         << plot_line(algorithm, std::stoi(metric[1])) << "unset output\n";
+      gp << "set terminal " << terminal << " size 800,500\nset output '" << png << "'\n";
+      panel(algorithm, metric, metric[2]);
+      gp << "unset output\n";
       summary.pngs.push_back(options.out_dir / png);
     }
   }
-  gp << "set terminal " << terminal << " size " << 600 * files.size() << ",1200\n"
-     << "set output 'fig4.png'\nset multiplot layout 3," << files.size() << "\n";
+  gp << "set terminal " << terminal << " size " << 600 * algorithms.size() << ",1200\n"
+     << "set output 'fig4.png'\nset multiplot layout 3," << algorithms.size() << "\n";
   for (const auto& metric : metrics) {
-    for (const auto& [algorithm, entries] : files) {
-      gp << "set title '" << AlgorithmLabel(algorithm) << ": " << metric[2] << "'\nset ylabel '"
-         << metric[0] << "'\n"
-         << plot_line(algorithm, std::stoi(metric[1]));
-    }
+    for (const auto& algorithm : algorithms) panel(algorithm, metric, metric[0]);
   }
   gp << "unset multiplot\nunset output\n";
   gp.close();
