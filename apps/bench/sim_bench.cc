@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/bench/median.h"
 #include "env/highway_env.h"
 
 namespace fullcycle::apps {
@@ -76,9 +77,7 @@ void AddSimBenchCommand(CLI::App& app) {
         rates.push_back(trial.steps_per_second);
         episodes += trial.episodes;
       }
-      std::nth_element(rates.begin(), rates.begin() + static_cast<long>(rates.size() / 2),
-                       rates.end());
-      std::printf("%-58s %14.0f %10d\n", c.name.c_str(), rates[rates.size() / 2], episodes);
+      std::printf("%-58s %14.0f %10d\n", c.name.c_str(), Median(rates), episodes);
     }
   });
 }

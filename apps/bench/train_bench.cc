@@ -15,6 +15,7 @@
 #include "agents/single_thread.h"
 #include "agents/tensor_batch.h"
 #include "agents/textbook_update.h"
+#include "apps/bench/median.h"
 #include "env/numpy_rng.h"
 
 namespace fullcycle::apps {
@@ -54,12 +55,6 @@ void FillReplay(agents::Learner& learner, env::NumpyRng& rng) {
     learner.Observe({obs.data(), rng.Integers(kNumActions), static_cast<float>(rng.NextDouble()),
                      next_obs.data(), rng.NextDouble() < 0.05});
   }
-}
-
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
 }
 
 double ThreadCpuMs() {
