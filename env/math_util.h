@@ -65,25 +65,30 @@ inline double Atan(double x) { return std::fabs(x) < kTinyAngle ? x : std::atan(
 inline double Asin(double x) { return std::fabs(x) < kTinyAngle ? x : std::asin(x); }
 
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
-// square; glibc's pow is within 0.54 ULP of the exact value (its e_pow.c error bound), so where
-// the exact square lies within 0.4 ULP of x * x (and x * x is no power of two, where the ULP
-// changes), every other double is over 0.6 ULP away and pow cannot return anything but x * x.
-// Elsewhere, pow itself is called. The exact rounding error comes from Dekker's product, so no
-// FMA instruction is needed.
+// square. glibc's pow is within ulperr_exp + |y ln x| relerr_log 2^53 ULP of the exact value
+// (its e_pow.c error analysis: ulperr_exp <= 0.511, relerr_log <= 1.5 2^-68, without FMA), so
+// for 2^-20 <= |x| <= 2^20 (|2 ln x| <= 27.8) within 0.5123 ULP. Where the exact square lies
+// within 0.48 ULP of x * x (and x * x is no power of two, where the ULP changes), every other
+// double is over 0.52 ULP away and pow cannot return anything but x * x. Elsewhere (about one
+// square in 25) pow itself is called. The exact rounding error comes from Dekker's product, so
+// no FMA instruction is needed.
 inline double Pow2(double x) {
   const double p = x * x;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
   const int exponent = static_cast<int>((bits >> 52) & 0x7ff);
   constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
-  // Normal results well inside the range (so the split cannot overflow), not a power of two.
-  if (exponent < 200 || exponent > 1800 || (bits & kMantissa) == 0) return std::pow(x, 2.0);
+  // p within [2^-40, 2^40] (so |x| within [2^-20, 2^20]), not a power of two.
+  constexpr int kBias = 1023;
+  if (exponent < kBias - 40 || exponent > kBias + 40 || (bits & kMantissa) == 0) {
+    return std::pow(x, 2.0);
+  }
   constexpr double kSplit = 134217729.0;  // 2^27 + 1
   const double c = kSplit * x;
   const double hi = c - (c - x);
   const double lo = x - hi;
   const double error = ((hi * hi - p) + 2.0 * hi * lo) + lo * lo;  // x^2 - p, exactly
   const double ulp = std::bit_cast<double>(static_cast<std::uint64_t>(exponent - 52) << 52);
-  if (5.0 * std::fabs(error) <= 2.0 * ulp) return p;
+  if (std::fabs(error) <= 0.48 * ulp) return p;
   return std::pow(x, 2.0);
 }
 
