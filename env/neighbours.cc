@@ -27,14 +27,14 @@ void SortByX(const std::vector<Vehicle>& vehicles, std::vector<int>& order) {
   }
 }
 
-void LaneIndex::Add(int vehicle, double x, int lane) {
+int LaneIndex::Add(int vehicle, double x, int lane) {
   int& count = counts_[static_cast<std::size_t>(lane)];
   const std::size_t entry = static_cast<std::size_t>(lane * capacity_ + count);
   // Rows fill in x order, so equal x's are adjacent.
   if (count > 0 && member_x_[entry - 1] == x) has_ties_[static_cast<std::size_t>(lane)] = 1;
   members_[entry] = vehicle;
   member_x_[entry] = x;
-  ++count;
+  return count++;
 }
 
 void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const std::vector<int>& x_order,
@@ -47,33 +47,21 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const std::vector<in
   members_.resize(entries);
   member_x_.resize(entries);
   constexpr double kMargin = 1.0;  // [m] on_lane margin of neighbour_vehicles
+  own_position_.resize(static_cast<std::size_t>(n));
   for (int i : x_order) {
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
+    int& own = own_position_[static_cast<std::size_t>(i)];
+    own = -1;
     // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
     // clipped candidate lies over 4 m away and fails the test).
     const LanePair lanes = Road::BracketingLanes(v.y, lanes_count);
-    if (Road::OnLane(v.x, v.y, lanes.first, kMargin)) Add(i, v.x, lanes.first);
-    if (lanes.second != lanes.first && Road::OnLane(v.x, v.y, lanes.second, kMargin)) {
-      Add(i, v.x, lanes.second);
+    if (Road::OnLane(v.x, v.y, lanes.first, kMargin)) {
+      const int position = Add(i, v.x, lanes.first);
+      if (v.lane == lanes.first) own = position;
     }
-  }
-  ReadOwnLanes(vehicles);
-}
-
-void LaneIndex::ReadOwnLanes(const std::vector<Vehicle>& vehicles) {
-  own_lane_.assign(vehicles.size(), OwnLane{});
-  for (int lane = 0; lane < static_cast<int>(counts_.size()); ++lane) {
-    if (has_ties_[static_cast<std::size_t>(lane)]) continue;
-    const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
-    const int count = counts_[static_cast<std::size_t>(lane)];
-    // Distinct x's: a member's neighbours are the entries beside it (Find's fast case).
-    for (int p = 0; p < count; ++p) {
-      const int i = members[p];
-      if (vehicles[static_cast<std::size_t>(i)].lane != lane) continue;
-      OwnLane& own = own_lane_[static_cast<std::size_t>(i)];
-      own.known = true;
-      own.neighbours.front = p + 1 < count ? members[p + 1] : kNoVehicle;
-      own.neighbours.rear = p > 0 ? members[p - 1] : kNoVehicle;
+    if (lanes.second != lanes.first && Road::OnLane(v.x, v.y, lanes.second, kMargin)) {
+      const int position = Add(i, v.x, lanes.second);
+      if (v.lane == lanes.second) own = position;
     }
   }
 }

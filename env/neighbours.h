@@ -31,24 +31,27 @@ class LaneIndex {
   // ties), rear = largest s_v < s (an earlier one wins ties).
   Neighbours Find(const std::vector<Vehicle>& vehicles, int self, int lane) const;
 
-  // Find(vehicles, self, vehicles[self].lane), mostly precomputed by Build (like every query,
-  // valid while positions and lanes are those Build saw; acting changes neither).
+  // Find(vehicles, self, vehicles[self].lane), read off the row where Build saw the vehicle on
+  // its own lane (like every query, valid while positions and lanes are those Build saw; acting
+  // changes neither).
   Neighbours FindOnOwnLane(const std::vector<Vehicle>& vehicles, int self) const {
-    const OwnLane& own = own_lane_[static_cast<std::size_t>(self)];
-    return own.known ? own.neighbours
-                     : Find(vehicles, self, vehicles[static_cast<std::size_t>(self)].lane);
+    const std::size_t i = static_cast<std::size_t>(self);
+    const int lane = vehicles[i].lane;
+    const int position = own_position_[i];
+    if (position < 0 || has_ties_[static_cast<std::size_t>(lane)])
+      return Find(vehicles, self, lane);
+    // Distinct x's: the neighbours are the entries beside the vehicle's own (Find's fast case).
+    const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
+    const int count = counts_[static_cast<std::size_t>(lane)];
+    Neighbours result;
+    if (position + 1 < count) result.front = members[position + 1];
+    if (position > 0) result.rear = members[position - 1];
+    return result;
   }
 
  private:
-  // A vehicle's neighbours on its own lane, when Build could read them off a row.
-  struct OwnLane {
-    Neighbours neighbours;
-    bool known = false;
-  };
-
-  void Add(int vehicle, double x, int lane);
-  // Fills own_lane_ for the members of the rows without ties whose own lane the row is.
-  void ReadOwnLanes(const std::vector<Vehicle>& vehicles);
+  // Appends a vehicle to `lane`'s row; returns its position there.
+  int Add(int vehicle, double x, int lane);
   // The first position in `lane`'s row whose x is >= s.
   int LowerBound(double s, int lane) const;
 
@@ -57,7 +60,7 @@ class LaneIndex {
   std::vector<int> members_;       // lane-major rows of vehicle indices, sorted by (x, index)
   std::vector<double> member_x_;   // the x of each entry of members_
   std::vector<char> has_ties_;     // per lane: two members share an x
-  std::vector<OwnLane> own_lane_;  // per vehicle
+  std::vector<int> own_position_;  // per vehicle: its position in its own lane's row, or -1
 };
 
 }  // namespace fullcycle::env

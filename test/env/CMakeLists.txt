@@ -1,4 +1,5 @@
 fullcycle_add_test(numpy_rng_test numpy_rng_test.cc LIBS fullcycle_env nlohmann_json::nlohmann_json)
 fullcycle_add_test(highway_env_test highway_env_test.cc LIBS fullcycle_env)
 fullcycle_add_test(math_util_test math_util_test.cc LIBS fullcycle_env)
+fullcycle_add_test(neighbours_test neighbours_test.cc LIBS fullcycle_env)
 fullcycle_exact_math(math_util_test)

@@ -1,0 +1,87 @@
+// The lane index's neighbour queries against highway-env's linear scan (Road.neighbour_vehicles),
+// on random scenes with shared x's, vehicles between lanes and on the on_lane margin.
+#include "env/neighbours.h"
+
+#include <catch2/catch.hpp>
+#include <vector>
+
+#include "env/numpy_rng.h"
+#include "env/road.h"
+
+namespace fullcycle::env {
+namespace {
+
+// neighbour_vehicles as highway-env writes it: every other vehicle on `lane` with margin 1;
+// front = smallest s_v >= s (a later one wins ties), rear = largest s_v < s (an earlier one wins).
+Neighbours Scan(const std::vector<Vehicle>& vehicles, int self, int lane) {
+  const double s = vehicles[static_cast<std::size_t>(self)].x;
+  Neighbours result;
+  for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
+    const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
+    if (i == self || !Road::OnLane(v.x, v.y, lane, 1.0)) continue;
+    if (s <= v.x &&
+        (result.front == kNoVehicle || v.x <= vehicles[static_cast<std::size_t>(result.front)].x)) {
+      result.front = i;
+    }
+    if (v.x < s &&
+        (result.rear == kNoVehicle || v.x > vehicles[static_cast<std::size_t>(result.rear)].x)) {
+      result.rear = i;
+    }
+  }
+  return result;
+}
+
+std::vector<Vehicle> RandomScene(NumpyRng& rng, int lanes_count) {
+  const int n = 1 + static_cast<int>(rng.Integers(30));
+  const double offsets[] = {0.0, 1.0, -1.0, 2.9, -2.9, 3.0, -3.0, 3.1, 2.0};
+  Road road;
+  road.lanes_count = lanes_count;
+  std::vector<Vehicle> vehicles(static_cast<std::size_t>(n));
+  for (Vehicle& v : vehicles) {
+    // Coarse x's make ties common; some vehicles off the lane centres, some between lanes.
+    v.x = rng.Integers(2) == 0 ? 0.5 * static_cast<double>(rng.Integers(24))
+                               : rng.Uniform(-10.0, 40.0);
+    const int lane = static_cast<int>(rng.Integers(lanes_count));
+    const double offset =
+        rng.Integers(3) == 0 ? rng.Uniform(-4.0, 4.0) : offsets[rng.Integers(std::size(offsets))];
+    v.y = Road::LaneCenter(lane) + offset;
+    v.lane = road.ClosestLane(v.x, v.y, 0.0);
+  }
+  return vehicles;
+}
+
+TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighbours]") {
+  NumpyRng rng(17);
+  LaneIndex index;
+  std::vector<int> order;
+  int ties_seen = 0;
+  for (int scene = 0; scene < 3000; ++scene) {
+    const int lanes_count = 1 + static_cast<int>(rng.Integers(5));
+    const std::vector<Vehicle> vehicles = RandomScene(rng, lanes_count);
+    SortByX(vehicles, order);
+    for (std::size_t k = 1; k < order.size(); ++k) {
+      const Vehicle& a = vehicles[static_cast<std::size_t>(order[k - 1])];
+      const Vehicle& b = vehicles[static_cast<std::size_t>(order[k])];
+      REQUIRE((a.x < b.x || (a.x == b.x && order[k - 1] < order[k])));
+      if (a.x == b.x) ++ties_seen;
+    }
+    index.Build(vehicles, order, lanes_count);
+    for (int self = 0; self < static_cast<int>(vehicles.size()); ++self) {
+      for (int lane = 0; lane < lanes_count; ++lane) {
+        const Neighbours expected = Scan(vehicles, self, lane);
+        const Neighbours found = index.Find(vehicles, self, lane);
+        REQUIRE(found.front == expected.front);
+        REQUIRE(found.rear == expected.rear);
+      }
+      const Neighbours own = index.FindOnOwnLane(vehicles, self);
+      const Neighbours expected =
+          Scan(vehicles, self, vehicles[static_cast<std::size_t>(self)].lane);
+      REQUIRE(own.front == expected.front);
+      REQUIRE(own.rear == expected.rear);
+    }
+  }
+  CHECK(ties_seen > 1000);  // the tie-breaking paths were exercised
+}
+
+}  // namespace
+}  // namespace fullcycle::env
