@@ -114,8 +114,20 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
   return !(Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt);
 }
 
+// Whether two vehicles are aligned with the road (heading +-0, so no lateral velocity) and their
+// centres more than a vehicle width (plus far more than any rounding) apart laterally. Their
+// rectangles then project onto the y axis, one of the polygon edge normals, as
+// [y - 1, y + 1] each, disjoint before and after the (zero) lateral displacement, and
+// are_polygons_intersecting returns "neither intersecting nor will intersect".
+bool AlignedAndApart(const Vehicle& a, const Vehicle& b) {
+  return a.heading == 0.0 && b.heading == 0.0 && a.vy() == 0.0 && b.vy() == 0.0 &&
+         std::isfinite(a.x) && std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
+         std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
+}
+
 // The rest of handle_collisions for a pair that passed the broad phase: impacts and crashes.
 void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
+  if (AlignedAndApart(a, b)) return;  // the polygon test would change nothing
   const Point disp_a = {a.vx() * dt, a.vy() * dt};
   const Point disp_b = {b.vx() * dt, b.vy() * dt};
   const SatResult sat =

@@ -2,4 +2,5 @@ fullcycle_add_test(numpy_rng_test numpy_rng_test.cc LIBS fullcycle_env nlohmann_
 fullcycle_add_test(highway_env_test highway_env_test.cc LIBS fullcycle_env)
 fullcycle_add_test(math_util_test math_util_test.cc LIBS fullcycle_env)
 fullcycle_add_test(neighbours_test neighbours_test.cc LIBS fullcycle_env)
+fullcycle_add_test(collision_test collision_test.cc LIBS fullcycle_env)
 fullcycle_exact_math(math_util_test)

@@ -1,0 +1,58 @@
+// The collision pass on hand-built pairs: side by side below and above a vehicle width apart,
+// aligned and turned, and the impact displacement of an overlap.
+#include "env/collision.h"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "env/math_util.h"
+
+namespace fullcycle::env {
+namespace {
+
+Vehicle At(double x, double y, double heading, double speed) {
+  Vehicle v;
+  v.x = x;
+  v.y = y;
+  v.heading = heading;
+  v.cos_h = std::cos(heading);
+  v.sin_h = std::sin(heading);
+  v.speed = speed;
+  return v;
+}
+
+TEST_CASE("side by side: a crash below a vehicle width apart, none above", "[env][collision]") {
+  constexpr double kDt = 1.0 / 15;
+  for (double gap : {1.9, 1.999, 2.001, 2.1, 4.0}) {
+    Vehicle a = At(100.0, 4.0, 0.0, 25.0);
+    Vehicle b = At(101.0, 4.0 + gap, 0.0, 25.0);
+    HandleCollision(a, b, kDt);
+    const bool expected = gap < 2.0;
+    CHECK(a.crashed == expected);
+    CHECK(b.crashed == expected);
+    CHECK(a.has_impact == expected);
+  }
+}
+
+TEST_CASE("a turned vehicle reaches across more than a width", "[env][collision]") {
+  // Turned by 0.5 rad, the rectangle spans 2.5 sin 0.5 + cos 0.5 = 2.08 m to each side.
+  Vehicle a = At(100.0, 4.0, 0.0, 25.0);
+  Vehicle b = At(100.0, 6.5, 0.5, 25.0);
+  HandleCollision(a, b, 1.0 / 15);
+  CHECK(a.crashed);
+  CHECK(b.crashed);
+}
+
+TEST_CASE("an overlap pushes the two vehicles apart along the separating axis",
+          "[env][collision]") {
+  Vehicle a = At(100.0, 4.0, 0.0, 20.0);
+  Vehicle b = At(104.0, 4.0, 0.0, 20.0);  // 1 m overlap lengthwise, same speed
+  HandleCollision(a, b, 0.1);
+  REQUIRE(a.has_impact);
+  CHECK(a.impact_x == Approx(-0.5));
+  CHECK(b.impact_x == Approx(0.5));
+  CHECK(a.impact_y == 0.0);
+}
+
+}  // namespace
+}  // namespace fullcycle::env
