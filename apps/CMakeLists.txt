@@ -5,6 +5,13 @@ add_executable(fullcycle-bench fullcycle_bench.cc bench/sim_bench.cc bench/train
 target_link_libraries(fullcycle-bench PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-bench)
 
+# fullcycle-libm-floor: the time of the simulator's glibc calls alone (the env build with the
+# libm hook; it links nothing else of the project).
+add_executable(fullcycle-libm-floor bench/libm_floor.cc)
+target_link_libraries(fullcycle-libm-floor PRIVATE fullcycle_env_libm_trace CLI11::CLI11)
+fullcycle_set_warnings(fullcycle-libm-floor)
+fullcycle_exact_math(fullcycle-libm-floor)
+
 # fullcycle-sim: replays a seeded action sequence and writes the trajectory (JSON lines).
 add_executable(fullcycle-sim fullcycle_sim.cc)
 set_target_properties(fullcycle-sim PROPERTIES OUTPUT_NAME fullcycle-sim)
@@ -26,5 +33,6 @@ add_executable(fullcycle-report fullcycle_report.cc)
 target_link_libraries(fullcycle-report PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-report)
 
-install(TARGETS fullcycle-train fullcycle-sim fullcycle-bench fullcycle-eval fullcycle-report
+install(TARGETS fullcycle-train fullcycle-sim fullcycle-bench fullcycle-libm-floor fullcycle-eval
+                fullcycle-report
         RUNTIME DESTINATION bin)

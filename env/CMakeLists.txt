@@ -1,5 +1,5 @@
 # fullcycle_env: the native highway model. No LibTorch; knows nothing of agents.
-add_library(fullcycle_env
+set(FULLCYCLE_ENV_SOURCES
   collision.cc
   config.cc
   dynamics.cc
@@ -9,9 +9,21 @@ add_library(fullcycle_env
   numpy_rng.cc
   observation.cc
 )
-target_include_directories(fullcycle_env PUBLIC ${PROJECT_SOURCE_DIR})
-fullcycle_set_warnings(fullcycle_env)
-fullcycle_exact_math(fullcycle_env)
-# One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
-# kinematic step -> lane search), and inlining across them is worth about 3% of simulator time.
-set_target_properties(fullcycle_env PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+
+# fullcycle_env_library(<target>): the model's library; env_libm_trace adds the libm call hook.
+function(fullcycle_env_library target)
+  add_library(${target} ${FULLCYCLE_ENV_SOURCES})
+  target_include_directories(${target} PUBLIC ${PROJECT_SOURCE_DIR})
+  fullcycle_set_warnings(${target})
+  fullcycle_exact_math(${target})
+  # One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
+  # kinematic step -> lane search), and inlining across them is worth about 3% of its time.
+  set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+endfunction()
+
+fullcycle_env_library(fullcycle_env)
+
+# The same model reporting every per-frame libm call to TraceLibm (env/math_util.h), for
+# fullcycle-libm-floor only: never link it together with fullcycle_env.
+fullcycle_env_library(fullcycle_env_libm_trace)
+target_compile_definitions(fullcycle_env_libm_trace PUBLIC FULLCYCLE_LIBM_TRACE)

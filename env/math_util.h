@@ -56,13 +56,54 @@ inline double WrapToPi(double x) {
 // (the correctly rounded values; glibc takes the same shortcut, and math_util_test checks it).
 inline constexpr double kTinyAngle = 0x1p-30;
 
+// The libm functions the simulator calls every frame, and a hook that sees every call. Only the
+// build of env/ for fullcycle-libm-floor (FULLCYCLE_LIBM_TRACE defined, env_libm_trace) calls
+// TraceLibm, which that tool defines; in every other build the hook compiles away.
+enum class LibmFunction : std::uint8_t { kSin, kCos, kTan, kAtan, kAsin, kPow };
+void TraceLibm(LibmFunction function, double x, double y);
+#ifdef FULLCYCLE_LIBM_TRACE
+inline constexpr bool kTraceLibm = true;
+#else
+inline constexpr bool kTraceLibm = false;
+#endif
+
+// The glibc call itself (y is pow's exponent).
+inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
+  if constexpr (kTraceLibm) TraceLibm(function, x, y);
+  switch (function) {
+    case LibmFunction::kSin:
+      return std::sin(x);
+    case LibmFunction::kCos:
+      return std::cos(x);
+    case LibmFunction::kTan:
+      return std::tan(x);
+    case LibmFunction::kAtan:
+      return std::atan(x);
+    case LibmFunction::kAsin:
+      return std::asin(x);
+    case LibmFunction::kPow:
+      return std::pow(x, y);
+  }
+  return x;
+}
+
 // libm functions with their exact value for tiny arguments (signed zero included) returned
 // without the call. Headings decay towards zero after lane changes, so these are common.
-inline double Sin(double x) { return std::fabs(x) < kTinyAngle ? x : std::sin(x); }
-inline double Cos(double x) { return std::fabs(x) < kTinyAngle ? 1.0 : std::cos(x); }
-inline double Tan(double x) { return std::fabs(x) < kTinyAngle ? x : std::tan(x); }
-inline double Atan(double x) { return std::fabs(x) < kTinyAngle ? x : std::atan(x); }
-inline double Asin(double x) { return std::fabs(x) < kTinyAngle ? x : std::asin(x); }
+inline double Sin(double x) {
+  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kSin, x);
+}
+inline double Cos(double x) {
+  return std::fabs(x) < kTinyAngle ? 1.0 : CallLibm(LibmFunction::kCos, x);
+}
+inline double Tan(double x) {
+  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kTan, x);
+}
+inline double Atan(double x) {
+  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kAtan, x);
+}
+inline double Asin(double x) {
+  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kAsin, x);
+}
 
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
 // square. glibc's pow is within ulperr_exp + |y ln x| relerr_log 2^53 ULP of the exact value
@@ -80,7 +121,7 @@ inline double Pow2(double x) {
   // p within [2^-40, 2^40] (so |x| within [2^-20, 2^20]), not a power of two.
   constexpr int kBias = 1023;
   if (exponent < kBias - 40 || exponent > kBias + 40 || (bits & kMantissa) == 0) {
-    return std::pow(x, 2.0);
+    return CallLibm(LibmFunction::kPow, x, 2.0);
   }
   constexpr double kSplit = 134217729.0;  // 2^27 + 1
   const double c = kSplit * x;
@@ -89,13 +130,15 @@ inline double Pow2(double x) {
   const double error = ((hi * hi - p) + 2.0 * hi * lo) + lo * lo;  // x^2 - p, exactly
   const double ulp = std::bit_cast<double>(static_cast<std::uint64_t>(exponent - 52) << 52);
   if (std::fabs(error) <= 0.48 * ulp) return p;
-  return std::pow(x, 2.0);
+  return CallLibm(LibmFunction::kPow, x, 2.0);
 }
 
 // std::pow(x, y), without the call for x == 1: C's Annex F (and glibc) defines pow(+1, y) as 1
 // for every y, NaN included. IDM's (v / v0)^delta hits it whenever a vehicle drives exactly at
 // its target speed (traffic starts there and keeps it while nothing is ahead).
-inline double Pow(double x, double y) { return x == 1.0 ? 1.0 : std::pow(x, y); }
+inline double Pow(double x, double y) {
+  return x == 1.0 ? 1.0 : CallLibm(LibmFunction::kPow, x, y);
+}
 
 // sqrt(dx*dx + dy*dy): what np.linalg.norm gives for a 2-vector.
 inline double Norm2(double dx, double dy) { return std::sqrt(dx * dx + dy * dy); }

@@ -22,6 +22,11 @@ add_subdirectory(agents)
 add_subdirectory(lib)
 add_subdirectory(attacks)
 
+# fullcycle-libm-floor records libm calls on every case (it fails when it records none).
+add_test(NAME libm_floor_test COMMAND fullcycle-libm-floor --steps 20 --trials 1)
+set_tests_properties(libm_floor_test PROPERTIES
+  PASS_REGULAR_EXPRESSION "paper road[^\n]* [0-9.]+ +[0-9.]+ +[0-9]+\n.*highway-fast-v0")
+
 # The shell scripts, end to end on the built binaries (label "scripts"; ctest -L scripts).
 # sweep_test: scripts/sweep.sh on this machine. slurm_sweep_test: sweep.sh --slurm on a one-node
 # Slurm cluster it starts (scripts/slurm-local.sh); skipped unless root with slurm-wlm and munge.

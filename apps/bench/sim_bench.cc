@@ -9,50 +9,26 @@
 #include <vector>
 
 #include "apps/bench/median.h"
-#include "env/highway_env.h"
+#include "apps/bench/sim_cases.h"
 
 namespace fullcycle::apps {
 namespace {
-
-struct SimCase {
-  std::string name;
-  env::HighwayConfig config;
-};
-
-std::vector<SimCase> Cases() {
-  env::HighwayConfig paper = env::PresetConfig("highway-v0");
-  paper.lanes_count = 5;
-  paper.vehicles_count = 19;
-  paper.simulation_frequency = 10;
-  paper.reward_speed_range = {20.0, 32.0};
-  return {{"paper road (highway-v0, 5 lanes, 19 vehicles, 10 Hz)", paper},
-          {"highway-v0 defaults (4 lanes, 50 vehicles, 15 Hz)", env::PresetConfig("highway-v0")},
-          {"highway-fast-v0 defaults (3 lanes, 20 vehicles, 5 Hz)",
-           env::PresetConfig("highway-fast-v0")}};
-}
 
 struct Trial {
   double steps_per_second;
   int episodes;
 };
 
-// Runs `steps` random-action policy steps, resetting at termination or truncation.
+// Times `steps` random-action policy steps after a seeded reset.
 Trial Run(const env::HighwayConfig& config, long steps, std::uint64_t seed) {
   env::HighwayEnv sim(config);
   env::NumpyRng actions(seed + 1000);
   sim.Reset(seed);
-  int episodes = 1;
   const auto start = std::chrono::steady_clock::now();
-  for (long i = 0; i < steps; ++i) {
-    const env::StepResult r = sim.Step(static_cast<int>(actions.Integers(env::kNumActions)));
-    if (r.terminated || r.truncated) {
-      sim.Reset(std::nullopt);
-      ++episodes;
-    }
-  }
+  const int resets = RunRandomActions(sim, steps, actions);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {static_cast<double>(steps) / seconds, episodes};
+  return {static_cast<double>(steps) / seconds, 1 + resets};
 }
 
 }  // namespace
@@ -69,7 +45,7 @@ void AddSimBenchCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   cmd->callback([] {
     std::printf("%-58s %14s %10s\n", "case", "steps/s", "episodes");
-    for (const SimCase& c : Cases()) {
+    for (const SimCase& c : SimCases()) {
       std::vector<double> rates;
       int episodes = 0;
       for (int t = 0; t < trials; ++t) {
