@@ -52,6 +52,11 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const std::vector<in
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
     int& own = own_position_[static_cast<std::size_t>(i)];
     own = -1;
+    if (v.y == Road::LaneCenter(v.lane)) {
+      // On its lane's centre (most vehicles): every other centre is 4 m or more away.
+      if (Road::OnLane(v.x, v.y, v.lane, kMargin)) own = Add(i, v.x, v.lane);
+      continue;
+    }
     // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
     // clipped candidate lies over 4 m away and fails the test).
     const LanePair lanes = Road::BracketingLanes(v.y, lanes_count);
