@@ -114,14 +114,16 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
   return !(Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt);
 }
 
-// Whether two vehicles are aligned with the road (heading +-0, so no lateral velocity) and their
-// centres more than a vehicle width (plus far more than any rounding) apart laterally. Their
-// rectangles then project onto the y axis, one of the polygon edge normals, as
-// [y - 1, y + 1] each, disjoint before and after the (zero) lateral displacement, and
-// are_polygons_intersecting returns "neither intersecting nor will intersect".
+// Whether two vehicles are aligned with the road (cos 1, sin +-0: their rectangles are the
+// axis-aligned [x -+ 2.5] x [y -+ 1], and with finite speeds their lateral velocity is +-0) and
+// their centres more than a vehicle width (plus far more than any rounding) apart laterally.
+// The y axis, one of the polygon edge normals, then separates the two rectangles before and
+// after the (zero) lateral displacement, and are_polygons_intersecting returns "neither
+// intersecting nor will intersect".
 bool AlignedAndApart(const Vehicle& a, const Vehicle& b) {
-  return a.heading == 0.0 && b.heading == 0.0 && a.vy() == 0.0 && b.vy() == 0.0 &&
-         std::isfinite(a.x) && std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
+  return a.cos_h == 1.0 && a.sin_h == 0.0 && b.cos_h == 1.0 && b.sin_h == 0.0 &&
+         std::isfinite(a.speed) && std::isfinite(b.speed) && std::isfinite(a.x) &&
+         std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
          std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
