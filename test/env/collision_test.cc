@@ -4,8 +4,11 @@
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "env/math_util.h"
+#include "env/neighbours.h"
+#include "env/numpy_rng.h"
 
 namespace fullcycle::env {
 namespace {
@@ -52,6 +55,45 @@ TEST_CASE("an overlap pushes the two vehicles apart along the separating axis",
   CHECK(a.impact_x == Approx(-0.5));
   CHECK(b.impact_x == Approx(0.5));
   CHECK(a.impact_y == 0.0);
+}
+
+TEST_CASE("the pruned collision pass equals testing every pair in road order", "[env][collision]") {
+  NumpyRng rng(23);
+  CollisionScratch scratch;
+  std::vector<int> order;
+  int crashes = 0;
+  for (int scene = 0; scene < 2000; ++scene) {
+    const int n = 2 + static_cast<int>(rng.Integers(25));
+    std::vector<Vehicle> vehicles;
+    for (int i = 0; i < n; ++i) {
+      // Dense and often turned, so that many pairs pass the broad phase and some overlap.
+      const double heading = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.3, 0.3);
+      vehicles.push_back(At(rng.Uniform(0.0, 60.0),
+                            4.0 * static_cast<double>(rng.Integers(3)) + rng.Uniform(-1.5, 1.5),
+                            heading, rng.Uniform(-5.0, 35.0)));
+      vehicles.back().check_collisions = rng.Integers(4) != 0;
+    }
+    std::vector<Vehicle> expected = vehicles;
+    for (int i = 0; i < n; ++i) {
+      for (int j = i + 1; j < n; ++j) {
+        HandleCollision(expected[static_cast<std::size_t>(i)],
+                        expected[static_cast<std::size_t>(j)], 0.1);
+      }
+    }
+    order.clear();
+    SortByX(vehicles, order);
+    HandleCollisions(vehicles, order, 0.1, scratch);
+    for (int i = 0; i < n; ++i) {
+      const Vehicle& got = vehicles[static_cast<std::size_t>(i)];
+      const Vehicle& want = expected[static_cast<std::size_t>(i)];
+      REQUIRE(got.crashed == want.crashed);
+      REQUIRE(got.has_impact == want.has_impact);
+      REQUIRE(got.impact_x == want.impact_x);
+      REQUIRE(got.impact_y == want.impact_y);
+      if (got.crashed) ++crashes;
+    }
+  }
+  CHECK(crashes > 1000);  // the narrow phase did work
 }
 
 }  // namespace

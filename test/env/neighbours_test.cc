@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <vector>
 
+#include "env/math_util.h"
 #include "env/numpy_rng.h"
 #include "env/road.h"
 
@@ -81,6 +82,30 @@ TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighb
     }
   }
   CHECK(ties_seen > 1000);  // the tie-breaking paths were exercised
+}
+
+TEST_CASE("the closest lane equals the argmin of distance_with_heading over all lanes",
+          "[env][neighbours]") {
+  NumpyRng rng(29);
+  for (int k = 0; k < 200000; ++k) {
+    Road road;
+    road.lanes_count = 1 + static_cast<int>(rng.Integers(6));
+    // Mostly on the road, sometimes beyond either end, before the start or turned.
+    const double x = rng.Integers(8) == 0 ? rng.Uniform(-20.0, 10020.0) : rng.Uniform(0.0, 500.0);
+    const double y = rng.Uniform(-6.0, 4.0 * road.lanes_count + 2.0);
+    const double heading = rng.Integers(4) == 0 ? rng.Uniform(-4.0, 4.0) : 0.0;
+    int best = 0;
+    double best_distance = 0.0;
+    for (int lane = 0; lane < road.lanes_count; ++lane) {
+      const double d = std::fabs(Road::Lateral(y, lane)) + PyMax(x - kLaneLength, 0.0) +
+                       PyMax(0.0 - x, 0.0) + std::fabs(WrapToPi(heading - 0.0));
+      if (lane == 0 || d < best_distance) {
+        best = lane;
+        best_distance = d;
+      }
+    }
+    REQUIRE(road.ClosestLane(x, y, heading) == best);
+  }
 }
 
 }  // namespace
