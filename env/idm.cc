@@ -3,6 +3,7 @@
 #include "env/idm.h"
 
 #include <cmath>
+#include <utility>
 
 #include "env/dynamics.h"
 #include "env/math_util.h"
@@ -17,6 +18,26 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
   return index == kNoVehicle ? nullptr : &vehicles[static_cast<std::size_t>(index)];
 }
 
+// Bounds lo <= pow(x, delta) <= hi on glibc's result without calling it: x^delta lies between
+// the integer powers x^floor(delta) and x^ceil(delta) (x^y is monotonic in y), the products are
+// within n 2^-53 of those powers and glibc's pow within 1 ULP of x^delta, all far inside the
+// 1e-12 margin. False (no bounds) outside the ranges where that holds without under/overflow.
+bool PowBounds(double x, double delta, double& lo, double& hi) {
+  if (!(x >= 0x1p-16 && x <= 0x1p16 && delta >= 1.0 && delta <= 16.0)) return false;
+  const int low_exponent = static_cast<int>(delta);  // floor, delta > 0
+  const int high_exponent = low_exponent + (static_cast<double>(low_exponent) < delta ? 1 : 0);
+  double power = 1.0;
+  for (int n = 0; n < low_exponent; ++n) power *= x;
+  double low_power = power;
+  if (high_exponent != low_exponent) power *= x;
+  double high_power = power;
+  if (x < 1.0) std::swap(low_power, high_power);  // x^n falls with n
+  constexpr double kMargin = 1e-12;
+  lo = low_power * (1 - kMargin);
+  hi = high_power * (1 + kMargin);
+  return true;
+}
+
 // MOBIL: is a change of vehicles[self] to `lane` safe and advantageous enough? `self_a` is its
 // IDM acceleration behind its current front vehicle.
 bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free_acceleration,
@@ -25,9 +46,12 @@ bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free
   const Neighbours target = lanes.Find(vehicles, self, lane);
   // Safety: the new follower must not brake harder than allowed. (The politeness terms are
   // multiplied by POLITENESS = 0 and do not change the decision.)
-  const double new_following_pred_a =
-      IdmAcceleration(At(vehicles, target.rear), &me, me.delta, road.speed_limit);
-  if (new_following_pred_a < -kLaneChangeMaxBrakingImposed) return false;
+  const Vehicle* new_following = At(vehicles, target.rear);
+  if (new_following != nullptr &&
+      IdmAccelerationBelow(*new_following, me, me.delta, road.speed_limit,
+                           -kLaneChangeMaxBrakingImposed)) {
+    return false;
+  }
   const double self_pred_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front));
   return !(self_pred_a - self_a < kLaneChangeMinAccGain);
 }
@@ -72,6 +96,26 @@ double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit)
   const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
   return kIdmComfortAccMax *
          (1 - Pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+}
+
+bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
+                          double speed_limit, double threshold) {
+  const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
+  const double x = PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed));
+  double pow_lo = 0.0;
+  double pow_hi = 0.0;
+  if (x != 1.0 && PowBounds(x, delta, pow_lo, pow_hi)) {
+    // The acceleration a (1 - p) - interaction is evaluated with rounded operations, each
+    // monotonic, so p's bounds bound it; the interaction term is computed as IdmAccelerationFrom
+    // computes it.
+    const double interaction =
+        kIdmComfortAccMax * Pow2(DesiredGap(ego, front) / NotZero(front.x - ego.x));
+    const double highest = kIdmComfortAccMax * (1 - pow_lo) - interaction;
+    const double lowest = kIdmComfortAccMax * (1 - pow_hi) - interaction;
+    if (highest < threshold) return true;
+    if (!(lowest < threshold)) return false;
+  }
+  return IdmAcceleration(&ego, &front, delta, speed_limit) < threshold;
 }
 
 double IdmAccelerationFrom(double free_acceleration, const Vehicle& ego, const Vehicle* front) {

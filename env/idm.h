@@ -26,6 +26,11 @@ inline constexpr double kLaneChangeDelay = 1.0;              // [s]
 // exponent `delta`.
 double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit);
 
+// IdmAcceleration(&ego, &front, delta, speed_limit) < threshold, without the pow call where
+// bounds on its result decide the comparison.
+bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
+                          double speed_limit, double threshold);
+
 // The free-road term a (1 - (v / v0)^delta) of IdmAcceleration for a non-null ego.
 double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit);
 

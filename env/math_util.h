@@ -52,9 +52,15 @@ inline double WrapToPi(double x) {
   return PyMod(shifted, 2.0 * kPi) - kPi;
 }
 
-// Below this magnitude glibc's sin, tan, atan and asin return their argument and cos returns 1
-// (the correctly rounded values; glibc takes the same shortcut, and math_util_test checks it).
-inline constexpr double kTinyAngle = 0x1p-30;
+// Below these magnitudes x (cos: 1) is the correctly rounded value, and glibc returns it (its
+// small-argument paths start there or above; math_util_test checks them). The distance to the
+// neighbouring double on the side of the error is at least |x| 2^-53, so x is the rounding
+// while the error is below |x| 2^-54: asin x differs from x by under |x|^3 / 6 < |x| 2^-52 / 6
+// for |x| < 2^-26, sin x, tan x and atan x by under |x|^3 / 3 < |x| 2^-54 / 3 for |x| < 2^-27.
+// And 1 - cos x < x^2 / 2 < 2^-55 is below half the gap under 1 (2^-54). (sin and cos share a
+// bound so that the compiler can fuse a Sin and Cos of one angle into one sincos call.)
+inline constexpr double kTinyAsin = 0x1p-26;
+inline constexpr double kTinyAngle = 0x1p-27;
 
 // The libm functions the simulator calls every frame, and a hook that sees every call. Only the
 // build of env/ for fullcycle-libm-floor (FULLCYCLE_LIBM_TRACE defined, env_libm_trace) calls
@@ -102,7 +108,7 @@ inline double Atan(double x) {
   return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kAtan, x);
 }
 inline double Asin(double x) {
-  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kAsin, x);
+  return std::fabs(x) < kTinyAsin ? x : CallLibm(LibmFunction::kAsin, x);
 }
 
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded

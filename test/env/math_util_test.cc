@@ -50,26 +50,33 @@ TEST_CASE("not_zero, clip, lmap and Python min/max", "[math]") {
   CHECK(std::signbit(PyMax(-0.0, 0.0)));  // the first argument wins ties
 }
 
-TEST_CASE("glibc returns the argument (cos: 1) below the tiny-angle threshold", "[math]") {
-  // The shortcuts in math_util.h rely on this; checked on random magnitudes and near the bound.
+TEST_CASE("glibc returns the argument (cos: 1) below the tiny-angle thresholds", "[math]") {
+  // The shortcuts in math_util.h rely on this; checked on random magnitudes up to each
+  // threshold and on the last million doubles below it.
+  auto mismatch = [](double x) {
+    int count = 0;
+    if (std::fabs(x) < kTinyAsin) count += std::asin(x) != x;
+    if (std::fabs(x) < kTinyAngle) {
+      count += (std::sin(x) != x) + (std::tan(x) != x) + (std::atan(x) != x) + (std::cos(x) != 1.0);
+    }
+    return count;
+  };
   NumpyRng rng(9);
   int mismatches = 0;
-  for (int i = 0; i < 200000; ++i) {
-    const int exponent = -1074 + static_cast<int>(rng.Integers(1074 - 30));
+  for (int i = 0; i < 400000; ++i) {
+    // Mostly the binades just under the thresholds, where the error terms are largest.
+    const int exponent = i % 2 == 0 ? -1074 + static_cast<int>(rng.Integers(1074 - 26))
+                                    : -32 + static_cast<int>(rng.Integers(6));
     double x = std::ldexp(1.0 + rng.NextDouble(), exponent);
     if (rng.Integers(2) == 1) x = -x;
-    if (!(std::fabs(x) < kTinyAngle)) continue;
-    if (std::sin(x) != x || std::tan(x) != x || std::atan(x) != x || std::asin(x) != x ||
-        std::cos(x) != 1.0) {
-      ++mismatches;
-    }
+    mismatches += mismatch(x);
     CHECK(Sin(x) == std::sin(x));
+    CHECK(Asin(x) == std::asin(x));
   }
-  double x = std::nextafter(kTinyAngle, 0.0);
-  for (int i = 0; i < 1000; ++i, x = std::nextafter(x, 0.0)) {
-    if (std::sin(x) != x || std::tan(x) != x || std::atan(x) != x || std::asin(x) != x ||
-        std::cos(x) != 1.0) {
-      ++mismatches;
+  for (const double threshold : {kTinyAsin, kTinyAngle}) {
+    double x = std::nextafter(threshold, 0.0);
+    for (int i = 0; i < 1000000; ++i, x = std::nextafter(x, 0.0)) {
+      mismatches += mismatch(x) + mismatch(-x);
     }
   }
   CHECK(mismatches == 0);
