@@ -150,7 +150,7 @@ void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
   if (BroadPhase(a, b, dt)) NarrowPhase(a, b, dt);
 }
 
-void HandleCollisions(std::vector<Vehicle>& vehicles, const std::vector<int>& x_order, double dt,
+void HandleCollisions(std::vector<Vehicle>& vehicles, const XOrder& x_order, double dt,
                       CollisionScratch& scratch) {
   const int n = static_cast<int>(vehicles.size());
   double max_speed = 0.0;
@@ -164,14 +164,14 @@ void HandleCollisions(std::vector<Vehicle>& vehicles, const std::vector<int>& x_
 
   // Sweep along x collecting the pairs that pass the broad phase, then handle them in
   // highway-env's (i, j) road order.
-  auto x_of = [&](int i) { return vehicles[static_cast<std::size_t>(i)].x; };
+  const int* index = x_order.index.data();
+  const double* xs = x_order.x.data();
   std::vector<std::pair<int, int>>& pairs = scratch.pairs;
   pairs.clear();
   for (int k = 0; k < n; ++k) {
-    const int i = x_order[static_cast<std::size_t>(k)];
-    for (int m = k + 1; m < n && x_of(x_order[static_cast<std::size_t>(m)]) - x_of(i) <= reach;
-         ++m) {
-      const int j = x_order[static_cast<std::size_t>(m)];
+    const int i = index[k];
+    for (int m = k + 1; m < n && xs[m] - xs[k] <= reach; ++m) {
+      const int j = index[m];
       const int first = i < j ? i : j;
       const int second = i < j ? j : i;
       if (BroadPhase(vehicles[static_cast<std::size_t>(first)],

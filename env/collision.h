@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "env/neighbours.h"
 #include "env/vehicle.h"
 
 namespace fullcycle::env {
@@ -18,9 +19,9 @@ struct CollisionScratch {
 };
 
 // Road.step's collision pass over all pairs i < j in road order, pruned to the pairs that pass
-// the broad phase (the result is the same as testing every pair). `x_order` is the vehicle order
-// of SortByX (env/neighbours.h) for the current positions.
-void HandleCollisions(std::vector<Vehicle>& vehicles, const std::vector<int>& x_order, double dt,
+// the broad phase (the result is the same as testing every pair). `x_order` is the vehicles'
+// SortByX order for the current positions.
+void HandleCollisions(std::vector<Vehicle>& vehicles, const XOrder& x_order, double dt,
                       CollisionScratch& scratch);
 
 }  // namespace fullcycle::env

@@ -53,10 +53,8 @@ int SpeedToIndex(double speed, const std::vector<double>& target_speeds) {
   return static_cast<int>(index);
 }
 
-double SteeringControl(const Vehicle& vehicle, int target_lane) {
+double SteeringControlOffCentre(const Vehicle& vehicle, int target_lane) {
   const double lateral = Road::Lateral(vehicle.y, target_lane);
-  // On the lane centre and aligned with it, every term below is (signed) zero.
-  if (lateral == 0.0 && vehicle.heading == 0.0) return 0.0;
   const double lateral_speed_command = -kKpLateral * lateral;
   const double heading_command =
       Asin(Clip(lateral_speed_command / NotZero(vehicle.speed), -1.0, 1.0));

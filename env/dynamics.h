@@ -27,8 +27,15 @@ struct EgoParams {
 // MDPVehicle.speed_to_index: nearest target speed index (half to even), clipped.
 int SpeedToIndex(double speed, const std::vector<double>& target_speeds);
 
-// ControlledVehicle.steering_control towards `target_lane`, clipped to +-pi/3.
-double SteeringControl(const Vehicle& vehicle, int target_lane);
+// SteeringControl for a vehicle off `target_lane`'s centre or not aligned with it.
+double SteeringControlOffCentre(const Vehicle& vehicle, int target_lane);
+
+// ControlledVehicle.steering_control towards `target_lane`, clipped to +-pi/3. On the lane
+// centre and aligned with it (most vehicles, inlined), every term is (signed) zero.
+inline double SteeringControl(const Vehicle& vehicle, int target_lane) {
+  if (Road::Lateral(vehicle.y, target_lane) == 0.0 && vehicle.heading == 0.0) return 0.0;
+  return SteeringControlOffCentre(vehicle, target_lane);
+}
 
 // Applies a meta-action to the ego's targets (MDPVehicle.act's high-level part).
 void ApplyMetaAction(Vehicle& ego, int action, const Road& road, const EgoParams& params);

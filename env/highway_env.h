@@ -76,7 +76,7 @@ class HighwayEnv : public Env {
   // Every moving vehicle's lane is the closest lane of its position: true after Reset and every
   // frame, false after set_state (which may bring any state).
   bool lanes_current_ = false;
-  std::vector<int> x_order_;  // vehicle indices sorted by (x, index), see SortByX
+  XOrder x_order_;  // the vehicles sorted by (x, index), see SortByX
   // x_order_ is sorted for the current vehicles and positions: true from the collision pass
   // (nothing moves after it) until a reset, set_state or a change of the vehicle list.
   bool x_order_current_ = false;

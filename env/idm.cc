@@ -18,6 +18,31 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
   return index == kNoVehicle ? nullptr : &vehicles[static_cast<std::size_t>(index)];
 }
 
+// IDM desired gap d* of `ego` behind `front` (projected relative speed; may be negative).
+[[gnu::always_inline]] inline double DesiredGap(const Vehicle& ego, const Vehicle& front) {
+  const double dv = (ego.vx() - front.vx()) * ego.cos_h + (ego.vy() - front.vy()) * ego.sin_h;
+  return kIdmDistanceWanted + ego.speed * kIdmTimeWanted + ego.speed * dv / kTwoSqrtAb;
+}
+
+// The free-road term a (1 - (v / v0)^delta) of IdmAcceleration.
+double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit) {
+  const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
+  return kIdmComfortAccMax *
+         (1 - Pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+}
+
+// IdmAcceleration(&ego, front, ...) given its free-road term (one pow for all fronts). Inlined:
+// it is in every vehicle's decision.
+[[gnu::always_inline]] inline double IdmAccelerationFrom(double free_acceleration,
+                                                         const Vehicle& ego, const Vehicle* front) {
+  double acceleration = free_acceleration;
+  if (front != nullptr) {
+    const double d = front->x - ego.x;
+    acceleration -= kIdmComfortAccMax * Pow2(DesiredGap(ego, *front) / NotZero(d));
+  }
+  return acceleration;
+}
+
 // Bounds lo <= pow(x, delta) <= hi on glibc's result without calling it: x^delta lies between
 // the integer powers x^floor(delta) and x^ceil(delta) (x^y is monotonic in y), the products are
 // within n 2^-53 of those powers and glibc's pow within 1 ULP of x^delta, all far inside the
@@ -92,12 +117,6 @@ void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acce
 
 }  // namespace
 
-double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit) {
-  const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
-  return kIdmComfortAccMax *
-         (1 - Pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
-}
-
 bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
                           double speed_limit, double threshold) {
   const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
@@ -118,23 +137,9 @@ bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta
   return IdmAcceleration(&ego, &front, delta, speed_limit) < threshold;
 }
 
-double IdmAccelerationFrom(double free_acceleration, const Vehicle& ego, const Vehicle* front) {
-  double acceleration = free_acceleration;
-  if (front != nullptr) {
-    const double d = front->x - ego.x;
-    acceleration -= kIdmComfortAccMax * Pow2(DesiredGap(ego, *front) / NotZero(d));
-  }
-  return acceleration;
-}
-
 double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit) {
   if (ego == nullptr) return 0.0;
   return IdmAccelerationFrom(IdmFreeAcceleration(*ego, delta, speed_limit), *ego, front);
-}
-
-double DesiredGap(const Vehicle& ego, const Vehicle& front) {
-  const double dv = (ego.vx() - front.vx()) * ego.cos_h + (ego.vy() - front.vy()) * ego.sin_h;
-  return kIdmDistanceWanted + ego.speed * kIdmTimeWanted + ego.speed * dv / kTwoSqrtAb;
 }
 
 void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes) {

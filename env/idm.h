@@ -31,15 +31,6 @@ double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, d
 bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
                           double speed_limit, double threshold);
 
-// The free-road term a (1 - (v / v0)^delta) of IdmAcceleration for a non-null ego.
-double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit);
-
-// IdmAcceleration(&ego, front, ...) given its free-road term (one pow for all fronts).
-double IdmAccelerationFrom(double free_acceleration, const Vehicle& ego, const Vehicle* front);
-
-// IDM desired gap d* of `ego` behind `front` (projected relative speed; may be negative).
-double DesiredGap(const Vehicle& ego, const Vehicle& front);
-
 // IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration.
 void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes);
 

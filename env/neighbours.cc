@@ -5,25 +5,27 @@
 
 namespace fullcycle::env {
 
-void SortByX(const std::vector<Vehicle>& vehicles, std::vector<int>& order) {
-  const int n = static_cast<int>(vehicles.size());
-  if (static_cast<int>(order.size()) != n) {
-    order.resize(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) order[static_cast<std::size_t>(i)] = i;
+void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
+  const std::size_t n = vehicles.size();
+  std::vector<int>& index = order.index;
+  if (index.size() != n) {
+    index.resize(n);
+    for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<int>(i);
   }
-  auto before = [&vehicles](int a, int b) {
-    const double xa = vehicles[static_cast<std::size_t>(a)].x;
-    const double xb = vehicles[static_cast<std::size_t>(b)].x;
-    return xa < xb || (xa == xb && a < b);
-  };
-  for (int k = 1; k < n; ++k) {
-    const int moving = order[static_cast<std::size_t>(k)];
-    int m = k;
-    while (m > 0 && before(moving, order[static_cast<std::size_t>(m - 1)])) {
-      order[static_cast<std::size_t>(m)] = order[static_cast<std::size_t>(m - 1)];
+  std::vector<double>& xs = order.x;
+  xs.resize(n);
+  for (std::size_t k = 0; k < n; ++k) xs[k] = vehicles[static_cast<std::size_t>(index[k])].x;
+  for (std::size_t k = 1; k < n; ++k) {
+    const int moving = index[k];
+    const double x = xs[k];
+    std::size_t m = k;
+    while (m > 0 && (x < xs[m - 1] || (x == xs[m - 1] && moving < index[m - 1]))) {
+      index[m] = index[m - 1];
+      xs[m] = xs[m - 1];
       --m;
     }
-    order[static_cast<std::size_t>(m)] = moving;
+    index[m] = moving;
+    xs[m] = x;
   }
 }
 
@@ -37,7 +39,7 @@ int LaneIndex::Add(int vehicle, double x, int lane) {
   return count++;
 }
 
-void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const std::vector<int>& x_order,
+void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_order,
                       int lanes_count) {
   const int n = static_cast<int>(vehicles.size());
   capacity_ = n;
@@ -48,7 +50,7 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const std::vector<in
   member_x_.resize(entries);
   constexpr double kMargin = 1.0;  // [m] on_lane margin of neighbour_vehicles
   own_position_.resize(static_cast<std::size_t>(n));
-  for (int i : x_order) {
+  for (int i : x_order.index) {
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
     int& own = own_position_[static_cast<std::size_t>(i)];
     own = -1;

@@ -15,17 +15,22 @@ struct Neighbours {
   int rear = kNoVehicle;   // index of the following vehicle (s_v < s), or kNoVehicle
 };
 
-// Sorts `order`, the vehicle indices, by (x, road index); it is reset to 0..n-1 first when the
-// vehicle count changed. Insertion sort: the order barely changes between calls, and an already
-// sorted order costs one comparison per vehicle.
-void SortByX(const std::vector<Vehicle>& vehicles, std::vector<int>& order);
+// The vehicles in x order: their indices sorted by (x, road index), and their x's in that order.
+struct XOrder {
+  std::vector<int> index;
+  std::vector<double> x;  // x[k] = vehicles[index[k]].x
+};
+
+// Sorts `order` for the vehicles' current positions, starting from its previous order (reset to
+// 0..n-1 when the vehicle count changed). Insertion sort: the order barely changes between
+// calls, and an already sorted order costs one comparison per vehicle.
+void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order);
 
 class LaneIndex {
  public:
   // Buckets every vehicle into each lane it is on with margin 1 (|r| <= 3 m), sorted by x;
-  // `x_order` is the vehicle order of SortByX.
-  void Build(const std::vector<Vehicle>& vehicles, const std::vector<int>& x_order,
-             int lanes_count);
+  // `x_order` is the vehicles' SortByX order.
+  void Build(const std::vector<Vehicle>& vehicles, const XOrder& x_order, int lanes_count);
 
   // The neighbours of vehicles[self] on `lane`: front = smallest s_v >= s (a later vehicle wins
   // ties), rear = largest s_v < s (an earlier one wins ties).

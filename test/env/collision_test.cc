@@ -60,7 +60,7 @@ TEST_CASE("an overlap pushes the two vehicles apart along the separating axis",
 TEST_CASE("the pruned collision pass equals testing every pair in road order", "[env][collision]") {
   NumpyRng rng(23);
   CollisionScratch scratch;
-  std::vector<int> order;
+  XOrder order;
   int crashes = 0;
   for (int scene = 0; scene < 2000; ++scene) {
     const int n = 2 + static_cast<int>(rng.Integers(25));
@@ -80,7 +80,7 @@ TEST_CASE("the pruned collision pass equals testing every pair in road order", "
                         expected[static_cast<std::size_t>(j)], 0.1);
       }
     }
-    order.clear();
+    order.index.clear();
     SortByX(vehicles, order);
     HandleCollisions(vehicles, order, 0.1, scratch);
     for (int i = 0; i < n; ++i) {

@@ -54,16 +54,21 @@ std::vector<Vehicle> RandomScene(NumpyRng& rng, int lanes_count) {
 TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighbours]") {
   NumpyRng rng(17);
   LaneIndex index;
-  std::vector<int> order;
+  XOrder order;
   int ties_seen = 0;
   for (int scene = 0; scene < 3000; ++scene) {
     const int lanes_count = 1 + static_cast<int>(rng.Integers(5));
     const std::vector<Vehicle> vehicles = RandomScene(rng, lanes_count);
     SortByX(vehicles, order);
-    for (std::size_t k = 1; k < order.size(); ++k) {
-      const Vehicle& a = vehicles[static_cast<std::size_t>(order[k - 1])];
-      const Vehicle& b = vehicles[static_cast<std::size_t>(order[k])];
-      REQUIRE((a.x < b.x || (a.x == b.x && order[k - 1] < order[k])));
+    const std::vector<int>& sorted = order.index;
+    REQUIRE(sorted.size() == vehicles.size());
+    REQUIRE(order.x.size() == vehicles.size());
+    for (std::size_t k = 0; k < sorted.size(); ++k) {
+      REQUIRE(order.x[k] == vehicles[static_cast<std::size_t>(sorted[k])].x);
+      if (k == 0) continue;
+      const Vehicle& a = vehicles[static_cast<std::size_t>(sorted[k - 1])];
+      const Vehicle& b = vehicles[static_cast<std::size_t>(sorted[k])];
+      REQUIRE((a.x < b.x || (a.x == b.x && sorted[k - 1] < sorted[k])));
       if (a.x == b.x) ++ties_seen;
     }
     index.Build(vehicles, order, lanes_count);
