@@ -125,19 +125,12 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   // Road.act: every vehicle decides in road order; positions do not change meanwhile.
   if (!x_order_current_) SortByX(vehicles, x_order_);
   lane_index_.Build(vehicles, x_order_, road_.lanes_count);
-  for (int i = 0; i < static_cast<int>(vehicles.size()); ++i) {
-    Vehicle& v = vehicles[static_cast<std::size_t>(i)];
-    switch (v.kind) {
-      case VehicleKind::kEgo:
-        EgoControl(v, ego_params_);
-        break;
-      case VehicleKind::kIdm:
-        IdmAct(vehicles, i, road_, lane_index_);
-        break;
-      case VehicleKind::kStatic:
-        break;
-    }
+  // The ego is the first vehicle, and no vehicle's decision reads what the ego's control writes
+  // (its steering and acceleration).
+  for (Vehicle& v : vehicles) {
+    if (v.kind == VehicleKind::kEgo) EgoControl(v, ego_params_);
   }
+  ActTraffic(vehicles, road_, lane_index_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
   const double dt = 1.0 / config_.simulation_frequency;
   for (Vehicle& v : vehicles) {

@@ -142,7 +142,11 @@ double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, d
   return IdmAccelerationFrom(IdmFreeAcceleration(*ego, delta, speed_limit), *ego, front);
 }
 
-void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes) {
+namespace {
+
+// IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration.
+[[gnu::always_inline]] inline void IdmAct(std::vector<Vehicle>& vehicles, int self,
+                                          const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.crashed) return;
   // Every acceleration of this vehicle in this decision shares one free-road term, and the one
@@ -160,6 +164,17 @@ void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const La
         PyMin(acceleration, IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front)));
   }
   me.acceleration = Clip(acceleration, -kIdmAccMax, kIdmAccMax);
+}
+
+}  // namespace
+
+void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes) {
+  const int n = static_cast<int>(vehicles.size());
+  for (int i = 0; i < n; ++i) {
+    if (vehicles[static_cast<std::size_t>(i)].kind == VehicleKind::kIdm) {
+      IdmAct(vehicles, i, road, lanes);
+    }
+  }
 }
 
 }  // namespace fullcycle::env

@@ -31,7 +31,8 @@ double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, d
 bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
                           double speed_limit, double threshold);
 
-// IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration.
-void IdmAct(std::vector<Vehicle>& vehicles, int self, const Road& road, const LaneIndex& lanes);
+// IDMVehicle.act (lane-change decision, steering and acceleration) for every IDM vehicle, in road
+// order.
+void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes);
 
 }  // namespace fullcycle::env
