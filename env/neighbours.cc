@@ -29,16 +29,6 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
   }
 }
 
-int LaneIndex::Add(int vehicle, double x, int lane) {
-  int& count = counts_[static_cast<std::size_t>(lane)];
-  const std::size_t entry = static_cast<std::size_t>(lane * capacity_ + count);
-  // Rows fill in x order, so equal x's are adjacent.
-  if (count > 0 && member_x_[entry - 1] == x) has_ties_[static_cast<std::size_t>(lane)] = 1;
-  members_[entry] = vehicle;
-  member_x_[entry] = x;
-  return count++;
-}
-
 void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_order,
                       int lanes_count) {
   const int n = static_cast<int>(vehicles.size());
@@ -48,28 +38,49 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_orde
   const std::size_t entries = static_cast<std::size_t>(lanes_count) * static_cast<std::size_t>(n);
   members_.resize(entries);
   member_x_.resize(entries);
-  constexpr double kMargin = 1.0;  // [m] on_lane margin of neighbour_vehicles
   own_position_.resize(static_cast<std::size_t>(n));
-  for (int i : x_order.index) {
+  // Raw pointers: the stores below then cannot alias the vectors' own fields.
+  int* counts = counts_.data();
+  char* ties = has_ties_.data();
+  int* members = members_.data();
+  double* member_x = member_x_.data();
+  int* own_position = own_position_.data();
+  // Appends vehicle i at x to `lane`'s row, returns its position there. Rows fill in x order, so
+  // equal x's are adjacent.
+  auto add = [&](int i, double x, int lane) {
+    const int count = counts[lane];
+    const std::ptrdiff_t entry = static_cast<std::ptrdiff_t>(lane) * n + count;
+    if (count > 0 && member_x[entry - 1] == x) ties[lane] = 1;
+    members[entry] = i;
+    member_x[entry] = x;
+    counts[lane] = count + 1;
+    return count;
+  };
+  constexpr double kMargin = 1.0;  // [m] on_lane margin of neighbour_vehicles
+  const std::size_t size = x_order.index.size();
+  for (std::size_t k = 0; k < size; ++k) {
+    const int i = x_order.index[k];
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
-    int& own = own_position_[static_cast<std::size_t>(i)];
-    own = -1;
+    const double x = x_order.x[k];
+    int own = -1;
     if (v.y == Road::LaneCenter(v.lane)) {
-      // On its lane's centre (most vehicles): every other centre is 4 m or more away.
-      if (Road::OnLane(v.x, v.y, v.lane, kMargin)) own = Add(i, v.x, v.lane);
-      continue;
+      // On its lane's centre (most vehicles, r = 0): every other centre is 4 m or more away, and
+      // its own lane holds it wherever x is on the lane longitudinally.
+      if (Road::OnLaneLongitudinally(x)) own = add(i, x, v.lane);
+    } else {
+      // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
+      // clipped candidate lies over 4 m away and fails the test).
+      const LanePair lanes = Road::BracketingLanes(v.y, lanes_count);
+      if (Road::OnLane(x, v.y, lanes.first, kMargin)) {
+        const int position = add(i, x, lanes.first);
+        if (v.lane == lanes.first) own = position;
+      }
+      if (lanes.second != lanes.first && Road::OnLane(x, v.y, lanes.second, kMargin)) {
+        const int position = add(i, x, lanes.second);
+        if (v.lane == lanes.second) own = position;
+      }
     }
-    // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
-    // clipped candidate lies over 4 m away and fails the test).
-    const LanePair lanes = Road::BracketingLanes(v.y, lanes_count);
-    if (Road::OnLane(v.x, v.y, lanes.first, kMargin)) {
-      const int position = Add(i, v.x, lanes.first);
-      if (v.lane == lanes.first) own = position;
-    }
-    if (lanes.second != lanes.first && Road::OnLane(v.x, v.y, lanes.second, kMargin)) {
-      const int position = Add(i, v.x, lanes.second);
-      if (v.lane == lanes.second) own = position;
-    }
+    own_position[i] = own;
   }
 }
 

@@ -55,8 +55,6 @@ class LaneIndex {
   }
 
  private:
-  // Appends a vehicle to `lane`'s row; returns its position there.
-  int Add(int vehicle, double x, int lane);
   // The first position in `lane`'s row whose x is >= s.
   int LowerBound(double s, int lane) const;
 

@@ -33,11 +33,15 @@ struct Road {
     return {below, below + 1};
   }
 
+  // The longitudinal half of lane.on_lane: -5 <= s < L + 5.
+  static bool OnLaneLongitudinally(double x) {
+    return -kLaneVehicleLength <= x && x < kLaneLength + kLaneVehicleLength;
+  }
+
   // lane.on_lane(p, margin): |r| <= w/2 + margin and -5 <= s < L + 5.
   static bool OnLane(double x, double y, int lane, double margin) {
     const double r = Lateral(y, lane);
-    return (r < 0 ? -r : r) <= kLaneWidth / 2 + margin && -kLaneVehicleLength <= x &&
-           x < kLaneLength + kLaneVehicleLength;
+    return (r < 0 ? -r : r) <= kLaneWidth / 2 + margin && OnLaneLongitudinally(x);
   }
 
   // lane.is_reachable_from(p): |r| <= 2 w and 0 <= s < L + 5.
