@@ -44,18 +44,22 @@ double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit)
 }
 
 // Bounds lo <= pow(x, delta) <= hi on glibc's result without calling it: x^delta lies between
-// the integer powers x^floor(delta) and x^ceil(delta) (x^y is monotonic in y), the products are
-// within n 2^-53 of those powers and glibc's pow within 1 ULP of x^delta, all far inside the
-// 1e-12 margin. False (no bounds) outside the ranges where that holds without under/overflow.
+// the integer powers x^floor(delta) and x^ceil(delta) (x^y is monotonic in y). These come from
+// at most 9 rounded products (square-and-multiply over the 4 bits of floor(delta) < 16, then
+// one more factor x), so within 9 2^-53 of the powers, and glibc's pow is within 1 ULP of
+// x^delta: all far inside the 1e-12 margin. False (no bounds) outside the ranges where that
+// holds without under/overflow. No branch depends on the data: these pairs come in random order.
 bool PowBounds(double x, double delta, double& lo, double& hi) {
-  if (!(x >= 0x1p-16 && x <= 0x1p16 && delta >= 1.0 && delta <= 16.0)) return false;
-  const int low_exponent = static_cast<int>(delta);  // floor, delta > 0
-  const int high_exponent = low_exponent + (static_cast<double>(low_exponent) < delta ? 1 : 0);
+  if (!(x >= 0x1p-16 && x <= 0x1p16 && delta >= 1.0 && delta < 16.0)) return false;
+  const int exponent = static_cast<int>(delta);  // floor, delta > 0
   double power = 1.0;
-  for (int n = 0; n < low_exponent; ++n) power *= x;
+  double square = x;  // x^(2^bit)
+  for (int bit = 0; bit < 4; ++bit) {
+    power *= (exponent >> bit) & 1 ? square : 1.0;
+    square *= square;
+  }
   double low_power = power;
-  if (high_exponent != low_exponent) power *= x;
-  double high_power = power;
+  double high_power = power * (static_cast<double>(exponent) < delta ? x : 1.0);
   if (x < 1.0) std::swap(low_power, high_power);  // x^n falls with n
   constexpr double kMargin = 1e-12;
   lo = low_power * (1 - kMargin);
