@@ -63,9 +63,11 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_orde
     const Vehicle& v = vehicles[static_cast<std::size_t>(i)];
     const double x = x_order.x[k];
     int own = -1;
-    if (v.y == Road::LaneCenter(v.lane)) {
-      // On its lane's centre (most vehicles, r = 0): every other centre is 4 m or more away, and
-      // its own lane holds it wherever x is on the lane longitudinally.
+    const double r = Road::Lateral(v.y, v.lane);
+    if (r > -1.0 && r < 1.0) {
+      // Within 1 m of its lane's centre (most vehicles: on it, or settling within rounding of it
+      // after a lane change): every other centre is over 3 m away, and its own lane holds it
+      // wherever x is on the lane longitudinally.
       if (Road::OnLaneLongitudinally(x)) own = add(i, x, v.lane);
     } else {
       // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
