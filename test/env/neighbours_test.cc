@@ -34,7 +34,10 @@ Neighbours Scan(const std::vector<Vehicle>& vehicles, int self, int lane) {
 
 std::vector<Vehicle> RandomScene(NumpyRng& rng, int lanes_count) {
   const int n = 1 + static_cast<int>(rng.Integers(30));
-  const double offsets[] = {0.0, 1.0, -1.0, 2.9, -2.9, 3.0, -3.0, 3.1, 2.0};
+  // Settling after a lane change leaves vehicles within rounding of a centre (1e-13), so the
+  // index has a path for |r| < 1.
+  const double offsets[] = {0.0, 1e-13, -1e-13, 0.999, -0.999, 1.0, -1.0,
+                            2.9, -2.9,  3.0,    -3.0,  3.1,    2.0};
   Road road;
   road.lanes_count = lanes_count;
   std::vector<Vehicle> vehicles(static_cast<std::size_t>(n));
