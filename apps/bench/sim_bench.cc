@@ -37,14 +37,15 @@ void AddSimBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sim",
       "Policy steps per second of the native highway model (one thread, random actions, "
-      "resets included); prints the median over trials");
+      "resets included); prints the median and the best over trials (on a shared machine "
+      "load only slows a trial down, so the best is the steadiest figure of the code)");
   static long steps = 20000;
   static int trials = 5;
   cmd->add_option("--steps", steps, "Policy steps per trial")->check(CLI::PositiveNumber);
   cmd->add_option("--trials", trials, "Trials per case (median reported)")
       ->check(CLI::PositiveNumber);
   cmd->callback([] {
-    std::printf("%-58s %14s %10s\n", "case", "steps/s", "episodes");
+    std::printf("%-58s %14s %12s %10s\n", "case", "median/s", "best/s", "episodes");
     for (const SimCase& c : SimCases()) {
       std::vector<double> rates;
       int episodes = 0;
@@ -53,7 +54,8 @@ void AddSimBenchCommand(CLI::App& app) {
         rates.push_back(trial.steps_per_second);
         episodes += trial.episodes;
       }
-      std::printf("%-58s %14.0f %10d\n", c.name.c_str(), Median(rates), episodes);
+      std::printf("%-58s %14.0f %12.0f %10d\n", c.name.c_str(), Median(rates),
+                  *std::max_element(rates.begin(), rates.end()), episodes);
     }
   });
 }
