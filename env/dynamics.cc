@@ -129,7 +129,14 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
   const bool same_distances = vehicle.y == y_before && vehicle.heading == heading_before &&
                               WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
   if (!(lane_is_current && same_distances)) {
-    vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+    // Within 1 m of its lane's centre (e.g. settling after a lane change) and within the lanes'
+    // span, the lane's |r| is below 1 and every other lane's above 3, and the rest of
+    // distance_with_heading (the angle term, at most pi for a finite heading) is the same for
+    // every lane: the lane is still the closest.
+    const double lateral = Road::Lateral(vehicle.y, vehicle.lane);
+    const bool near_centre = lateral > -1.0 && lateral < 1.0 && std::isfinite(vehicle.heading) &&
+                             WithinLaneSpan(vehicle.x);
+    if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
   }
 }
 

@@ -3,8 +3,10 @@
 #include "env/neighbours.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <vector>
 
+#include "env/dynamics.h"
 #include "env/math_util.h"
 #include "env/numpy_rng.h"
 #include "env/road.h"
@@ -92,6 +94,22 @@ TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighb
   CHECK(ties_seen > 1000);  // the tie-breaking paths were exercised
 }
 
+// get_closest_lane_index as highway-env writes it: the first argmin over all lanes of
+// distance_with_heading.
+int ArgminLane(const Road& road, double x, double y, double heading) {
+  int best = 0;
+  double best_distance = 0.0;
+  for (int lane = 0; lane < road.lanes_count; ++lane) {
+    const double d = std::fabs(Road::Lateral(y, lane)) + PyMax(x - kLaneLength, 0.0) +
+                     PyMax(0.0 - x, 0.0) + std::fabs(WrapToPi(heading - 0.0));
+    if (lane == 0 || d < best_distance) {
+      best = lane;
+      best_distance = d;
+    }
+  }
+  return best;
+}
+
 TEST_CASE("the closest lane equals the argmin of distance_with_heading over all lanes",
           "[env][neighbours]") {
   NumpyRng rng(29);
@@ -102,18 +120,40 @@ TEST_CASE("the closest lane equals the argmin of distance_with_heading over all 
     const double x = rng.Integers(8) == 0 ? rng.Uniform(-20.0, 10020.0) : rng.Uniform(0.0, 500.0);
     const double y = rng.Uniform(-6.0, 4.0 * road.lanes_count + 2.0);
     const double heading = rng.Integers(4) == 0 ? rng.Uniform(-4.0, 4.0) : 0.0;
-    int best = 0;
-    double best_distance = 0.0;
-    for (int lane = 0; lane < road.lanes_count; ++lane) {
-      const double d = std::fabs(Road::Lateral(y, lane)) + PyMax(x - kLaneLength, 0.0) +
-                       PyMax(0.0 - x, 0.0) + std::fabs(WrapToPi(heading - 0.0));
-      if (lane == 0 || d < best_distance) {
-        best = lane;
-        best_distance = d;
-      }
-    }
-    REQUIRE(road.ClosestLane(x, y, heading) == best);
+    REQUIRE(road.ClosestLane(x, y, heading) == ArgminLane(road, x, y, heading));
   }
+}
+
+TEST_CASE("a kinematic step leaves the vehicle on the closest lane", "[env][neighbours]") {
+  // KinematicStep skips the lane search where its result is known (position and heading
+  // unchanged, or near a lane centre): after every step the lane must be the full argmin.
+  NumpyRng rng(31);
+  int near_centre = 0;
+  for (int k = 0; k < 200000; ++k) {
+    Road road;
+    road.lanes_count = 1 + static_cast<int>(rng.Integers(5));
+    Vehicle v;
+    v.x = rng.Integers(10) == 0 ? rng.Uniform(-10.0, 10010.0) : rng.Uniform(0.0, 500.0);
+    const double offsets[] = {0.0, 1e-13, -0.99, 0.99, rng.Uniform(-3.0, 3.0)};
+    v.y = Road::LaneCenter(static_cast<int>(rng.Integers(road.lanes_count))) +
+          offsets[rng.Integers(std::size(offsets))];
+    const double headings[] = {
+        0.0, 1e-12, -0.49, 0.49, rng.Uniform(-0.6, 0.6), rng.Uniform(-4.0, 4.0), std::nan("")};
+    v.heading = headings[rng.Integers(std::size(headings))];
+    v.cos_h = std::cos(v.heading);
+    v.sin_h = std::sin(v.heading);
+    v.steering = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.5, 0.5);
+    v.speed = rng.Uniform(0.0, 35.0);
+    // With lane_is_current the lane must be the closest one before the step; without, any lane.
+    const bool lane_is_current = rng.Integers(2) == 0;
+    v.lane = lane_is_current ? ArgminLane(road, v.x, v.y, v.heading)
+                             : static_cast<int>(rng.Integers(road.lanes_count));
+    const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0 / 15;
+    KinematicStep(v, dt, road, lane_is_current);
+    if (std::fabs(Road::Lateral(v.y, v.lane)) < 1.0) ++near_centre;
+    REQUIRE(v.lane == ArgminLane(road, v.x, v.y, v.heading));
+  }
+  CHECK(near_centre > 50000);
 }
 
 }  // namespace
