@@ -28,13 +28,17 @@ target_sources(fullcycle_lib PRIVATE
   runner.cc
 )
 target_link_libraries(fullcycle_lib PUBLIC fullcycle_agents fullcycle_attacks)
+# The commit recorded in every run's config.yaml and train.log, taken on every build (not once at
+# configure time), see cmake/GitCommit.cmake.
 find_package(Git QUIET)
-set(FULLCYCLE_GIT_COMMIT "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short HEAD
-                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE FULLCYCLE_GIT_COMMIT
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-endif()
-target_compile_definitions(fullcycle_lib PUBLIC
-  FULLCYCLE_VERSION="${PROJECT_VERSION}" FULLCYCLE_GIT_COMMIT="${FULLCYCLE_GIT_COMMIT}"
+set(git_commit_source ${CMAKE_CURRENT_BINARY_DIR}/git_commit.cc)
+add_custom_target(fullcycle_git_commit
+  COMMAND ${CMAKE_COMMAND} -DGIT=${GIT_EXECUTABLE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${git_commit_source} -P ${PROJECT_SOURCE_DIR}/cmake/GitCommit.cmake
+  BYPRODUCTS ${git_commit_source}
+  COMMENT "Recording the source commit"
+  VERBATIM)
+target_sources(fullcycle_lib PRIVATE ${git_commit_source})
+add_dependencies(fullcycle_lib fullcycle_git_commit)
+target_compile_definitions(fullcycle_lib PUBLIC FULLCYCLE_VERSION="${PROJECT_VERSION}"
   PRIVATE FULLCYCLE_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -60,7 +60,7 @@ void PrepareRunDir(const RunOptions& options) {
 
 std::string ResolvedConfigText(const ExperimentConfig& config) {
   std::string text = "# Resolved by fullcycle-train " + std::string(kVersion) + " (commit " +
-                     kGitCommit + "), started " + IsoTimeNow() + ".\n# Source: " + config.file +
+                     GitCommit() + "), started " + IsoTimeNow() + ".\n# Source: " + config.file +
                      "; every default is filled in. Loadable as a config.\n";
   return text + JsonToYamlText(ExperimentToJson(config));
 }
@@ -175,8 +175,8 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
                                      (options.out_dir / "train.log").string(), true);
   log->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
   log->flush_on(spdlog::level::info);
-  log->info("fullcycle-train {} (commit {}), config {}, seed {}", kVersion, kGitCommit, config.file,
-            config.seed);
+  log->info("fullcycle-train {} (commit {}), config {}, seed {}", kVersion, GitCommit(),
+            config.file, config.seed);
 
   const RunHooks all_hooks = WithConfiguredAttacks(config, hooks);
   std::unique_ptr<env::Env> env = std::make_unique<env::HighwayEnv>(config.env.config);

@@ -4,6 +4,8 @@
 namespace fullcycle::lib {
 
 inline constexpr const char* kVersion = FULLCYCLE_VERSION;
-inline constexpr const char* kGitCommit = FULLCYCLE_GIT_COMMIT;
+// The commit of the source tree at build time (git describe --always --dirty), or "unknown";
+// defined in a source generated on every build (cmake/GitCommit.cmake).
+const char* GitCommit();
 
 }  // namespace fullcycle::lib

@@ -3,11 +3,13 @@
 
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 #include "agents/checkpoint.h"
 #include "env/highway_env.h"
 #include "lib/evaluate.h"
+#include "lib/version.h"
 #include "test/agents/torch_catch.h"
 #include "test/lib/temp_dir.h"
 
@@ -56,6 +58,18 @@ TEST_CASE("a run writes its outputs, and is byte-identical for the same seed",
   other.seed = 1;
   RunTraining(other, Options(dir.File("c")));
   CHECK(episodes_a != WithoutLastColumns(dir.File("c") + "/episodes.csv", 1));
+}
+
+TEST_CASE("config.yaml records the version and the commit of the build", "[runner]") {
+  testing::TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(SmokeConfig(), {"agent.updates=20"});
+  RunTraining(config, Options(dir.File("run")));
+  std::ifstream in(dir.File("run") + "/config.yaml");
+  std::string first_line;
+  std::getline(in, first_line);
+  const std::string commit = GitCommit();
+  CHECK(std::regex_match(commit, std::regex("unknown|[0-9a-f]{7,40}(-dirty)?")));
+  CHECK_THAT(first_line, Catch::Contains(std::string(kVersion) + " (commit " + commit + ")"));
 }
 
 TEST_CASE("a finished run is not overwritten without --force", "[runner]") {
