@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "lib/compute_setup.h"
-#include "lib/csv_writer.h"
+#include "lib/csv.h"
 #include "lib/evaluate.h"
 #include "lib/experiment_config.h"
 

@@ -20,7 +20,7 @@ target_sources(fullcycle_lib PRIVATE
   agent_config_yaml.cc
   attack_config_yaml.cc
   compute_setup.cc
-  csv_writer.cc
+  csv.cc
   evaluate.cc
   experiment_config.cc
   metrics.cc

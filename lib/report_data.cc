@@ -9,13 +9,14 @@
 #include <fstream>
 #include <numeric>
 #include <set>
-#include <sstream>
+
+#include "lib/csv.h"
 
 namespace fullcycle::lib {
 namespace fs = std::filesystem;
 namespace {
 
-// A CSV file with a header row, read whole (cells hold no commas or quotes).
+// A CSV file with a header row, read whole.
 struct CsvTable {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
@@ -27,30 +28,26 @@ struct CsvTable {
   }
 };
 
-std::vector<std::string> SplitCsvLine(const std::string& line) {
-  std::vector<std::string> cells;
-  std::stringstream stream(line);
-  std::string cell;
-  while (std::getline(stream, cell, ',')) cells.push_back(cell);
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 CsvTable ReadCsv(const fs::path& file) {
   std::ifstream in(file);
   if (!in) throw ReportError(file.string() + ": cannot open");
   CsvTable table;
-  std::string line;
-  if (!std::getline(in, line)) throw ReportError(file.string() + ": empty file");
-  table.columns = SplitCsvLine(line);
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    table.rows.push_back(SplitCsvLine(line));
-    if (table.rows.back().size() != table.columns.size()) {
-      throw ReportError(file.string() + ": row " + std::to_string(table.rows.size()) + " has " +
-                        std::to_string(table.rows.back().size()) + " cells, the header " +
-                        std::to_string(table.columns.size()));
+  try {
+    if (!ReadCsvRecord(in, table.columns)) throw ReportError(file.string() + ": empty file");
+    std::vector<std::string> cells;
+    while (ReadCsvRecord(in, cells)) {
+      if (cells.size() == 1 && cells.front().empty()) continue;  // a blank line
+      table.rows.push_back(cells);
+      if (table.rows.back().size() != table.columns.size()) {
+        throw ReportError(file.string() + ": row " + std::to_string(table.rows.size()) + " has " +
+                          std::to_string(table.rows.back().size()) + " cells, the header " +
+                          std::to_string(table.columns.size()));
+      }
     }
+  } catch (const ReportError&) {
+    throw;
+  } catch (const std::runtime_error& e) {  // from ReadCsvRecord
+    throw ReportError(file.string() + ": " + e.what());
   }
   return table;
 }

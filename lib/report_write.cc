@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "lib/csv_writer.h"
+#include "lib/csv.h"
 
 namespace fullcycle::lib {
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 #include "agents/checkpoint.h"
 #include "attacks/attack_set.h"
 #include "env/highway_env.h"
-#include "lib/csv_writer.h"
+#include "lib/csv.h"
 #include "lib/progress.h"
 #include "lib/version.h"
 

@@ -2,6 +2,7 @@
 fullcycle_add_test(yaml_fields_test yaml_fields_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(env_config_yaml_test env_config_yaml_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(json_text_test json_text_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(csv_test csv_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(trajectory_file_test trajectory_file_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(replay_golden_test replay_golden_test.cc LIBS fullcycle_lib)
 
