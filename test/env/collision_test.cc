@@ -9,26 +9,18 @@
 #include "env/math_util.h"
 #include "env/neighbours.h"
 #include "env/numpy_rng.h"
+#include "test/env/test_vehicles.h"
 
 namespace fullcycle::env {
 namespace {
 
-Vehicle At(double x, double y, double heading, double speed) {
-  Vehicle v;
-  v.x = x;
-  v.y = y;
-  v.heading = heading;
-  v.cos_h = std::cos(heading);
-  v.sin_h = std::sin(heading);
-  v.speed = speed;
-  return v;
-}
+using testing::VehicleAt;
 
 TEST_CASE("side by side: a crash below a vehicle width apart, none above", "[env][collision]") {
   constexpr double kDt = 1.0 / 15;
   for (double gap : {1.9, 1.999, 2.001, 2.1, 4.0}) {
-    Vehicle a = At(100.0, 4.0, 0.0, 25.0);
-    Vehicle b = At(101.0, 4.0 + gap, 0.0, 25.0);
+    Vehicle a = VehicleAt(100.0, 4.0, 0.0, 25.0);
+    Vehicle b = VehicleAt(101.0, 4.0 + gap, 0.0, 25.0);
     HandleCollision(a, b, kDt);
     const bool expected = gap < 2.0;
     CHECK(a.crashed == expected);
@@ -39,8 +31,8 @@ TEST_CASE("side by side: a crash below a vehicle width apart, none above", "[env
 
 TEST_CASE("a turned vehicle reaches across more than a width", "[env][collision]") {
   // Turned by 0.5 rad, the rectangle spans 2.5 sin 0.5 + cos 0.5 = 2.08 m to each side.
-  Vehicle a = At(100.0, 4.0, 0.0, 25.0);
-  Vehicle b = At(100.0, 6.5, 0.5, 25.0);
+  Vehicle a = VehicleAt(100.0, 4.0, 0.0, 25.0);
+  Vehicle b = VehicleAt(100.0, 6.5, 0.5, 25.0);
   HandleCollision(a, b, 1.0 / 15);
   CHECK(a.crashed);
   CHECK(b.crashed);
@@ -48,8 +40,8 @@ TEST_CASE("a turned vehicle reaches across more than a width", "[env][collision]
 
 TEST_CASE("an overlap pushes the two vehicles apart along the separating axis",
           "[env][collision]") {
-  Vehicle a = At(100.0, 4.0, 0.0, 20.0);
-  Vehicle b = At(104.0, 4.0, 0.0, 20.0);  // 1 m overlap lengthwise, same speed
+  Vehicle a = VehicleAt(100.0, 4.0, 0.0, 20.0);
+  Vehicle b = VehicleAt(104.0, 4.0, 0.0, 20.0);  // 1 m overlap lengthwise, same speed
   HandleCollision(a, b, 0.1);
   REQUIRE(a.has_impact);
   CHECK(a.impact_x == Approx(-0.5));
@@ -68,9 +60,10 @@ TEST_CASE("the pruned collision pass equals testing every pair in road order", "
     for (int i = 0; i < n; ++i) {
       // Dense and often turned, so that many pairs pass the broad phase and some overlap.
       const double heading = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.3, 0.3);
-      vehicles.push_back(At(rng.Uniform(0.0, 60.0),
-                            4.0 * static_cast<double>(rng.Integers(3)) + rng.Uniform(-1.5, 1.5),
-                            heading, rng.Uniform(-5.0, 35.0)));
+      vehicles.push_back(
+          VehicleAt(rng.Uniform(0.0, 60.0),
+                    4.0 * static_cast<double>(rng.Integers(3)) + rng.Uniform(-1.5, 1.5), heading,
+                    rng.Uniform(-5.0, 35.0)));
       vehicles.back().check_collisions = rng.Integers(4) != 0;
     }
     std::vector<Vehicle> expected = vehicles;

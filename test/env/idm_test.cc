@@ -5,18 +5,15 @@
 #include <cmath>
 
 #include "env/numpy_rng.h"
+#include "test/env/test_vehicles.h"
 
 namespace fullcycle::env {
 namespace {
 
+// A road-aligned-or-turned vehicle at x with a speed and a target speed.
 Vehicle Traffic(double x, double speed, double target_speed, double heading) {
-  Vehicle v;
-  v.x = x;
-  v.speed = speed;
+  Vehicle v = testing::VehicleAt(x, 0.0, heading, speed);
   v.target_speed = target_speed;
-  v.heading = heading;
-  v.cos_h = std::cos(heading);
-  v.sin_h = std::sin(heading);
   return v;
 }
 

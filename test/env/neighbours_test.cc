@@ -10,6 +10,7 @@
 #include "env/math_util.h"
 #include "env/numpy_rng.h"
 #include "env/road.h"
+#include "test/env/test_vehicles.h"
 
 namespace fullcycle::env {
 namespace {
@@ -132,18 +133,15 @@ TEST_CASE("a kinematic step leaves the vehicle on the closest lane", "[env][neig
   for (int k = 0; k < 200000; ++k) {
     Road road;
     road.lanes_count = 1 + static_cast<int>(rng.Integers(5));
-    Vehicle v;
-    v.x = rng.Integers(10) == 0 ? rng.Uniform(-10.0, 10010.0) : rng.Uniform(0.0, 500.0);
+    const double x = rng.Integers(10) == 0 ? rng.Uniform(-10.0, 10010.0) : rng.Uniform(0.0, 500.0);
     const double offsets[] = {0.0, 1e-13, -0.99, 0.99, rng.Uniform(-3.0, 3.0)};
-    v.y = Road::LaneCenter(static_cast<int>(rng.Integers(road.lanes_count))) +
-          offsets[rng.Integers(std::size(offsets))];
+    const double y = Road::LaneCenter(static_cast<int>(rng.Integers(road.lanes_count))) +
+                     offsets[rng.Integers(std::size(offsets))];
     const double headings[] = {
         0.0, 1e-12, -0.49, 0.49, rng.Uniform(-0.6, 0.6), rng.Uniform(-4.0, 4.0), std::nan("")};
-    v.heading = headings[rng.Integers(std::size(headings))];
-    v.cos_h = std::cos(v.heading);
-    v.sin_h = std::sin(v.heading);
+    Vehicle v = testing::VehicleAt(x, y, headings[rng.Integers(std::size(headings))],
+                                   rng.Uniform(0.0, 35.0));
     v.steering = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.5, 0.5);
-    v.speed = rng.Uniform(0.0, 35.0);
     // With lane_is_current the lane must be the closest one before the step; without, any lane.
     const bool lane_is_current = rng.Integers(2) == 0;
     v.lane = lane_is_current ? ArgminLane(road, v.x, v.y, v.heading)
