@@ -48,7 +48,8 @@ double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit)
 // at most 9 rounded products (square-and-multiply over the 4 bits of floor(delta) < 16, then
 // one more factor x), so within 9 2^-53 of the powers, and glibc's pow is within 1 ULP of
 // x^delta: all far inside the 1e-12 margin. False (no bounds) outside the ranges where that
-// holds without under/overflow. No branch depends on the data: these pairs come in random order.
+// holds without under/overflow. (A fixed 4-step loop: a trip count that varied with delta
+// would mispredict, these calls come in random order.)
 bool PowBounds(double x, double delta, double& lo, double& hi) {
   if (!(x >= 0x1p-16 && x <= 0x1p16 && delta >= 1.0 && delta < 16.0)) return false;
   const int exponent = static_cast<int>(delta);  // floor, delta > 0
