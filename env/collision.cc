@@ -114,22 +114,28 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
   return !(Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt);
 }
 
-// Whether two vehicles are aligned with the road (cos 1, sin +-0: their rectangles are the
-// axis-aligned [x -+ 2.5] x [y -+ 1], and with finite speeds their lateral velocity is +-0) and
-// their centres more than a vehicle width (plus far more than any rounding) apart laterally.
-// The y axis, one of the polygon edge normals, then separates the two rectangles before and
-// after the (zero) lateral displacement, and are_polygons_intersecting returns "neither
-// intersecting nor will intersect".
-bool AlignedAndApart(const Vehicle& a, const Vehicle& b) {
-  return a.cos_h == 1.0 && a.sin_h == 0.0 && b.cos_h == 1.0 && b.sin_h == 0.0 &&
-         std::isfinite(a.speed) && std::isfinite(b.speed) && std::isfinite(a.x) &&
+// Whether two vehicles are aligned with the road to within 1e-9 rad (cos 1, |sin| <= 1e-9; with
+// heading and steering decaying after a lane change, most vehicles are, if not exactly) and
+// their centres more than a vehicle width plus 1e-6 apart laterally. Along the normal of a's
+// long edge, (-sin, cos), the centres are then at least |dy| - |dx| 1e-9 apart, the half-widths
+// of the two rectangles add up to at most 2 + 5e-9, and the relative displacement of a frame
+// moves them by at most (|dv_x| + |dv_y|) dt 1e-9. With speeds up to 50 m/s, dt <= 1 s and the
+// pair within the broad phase's reach (|dx| < 56 m), all of that and the rounding stay far below
+// the 1e-6 margin: that normal separates the rectangles before and after the displacement, and
+// are_polygons_intersecting returns "neither intersecting nor will intersect".
+bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
+  constexpr double kAligned = 1e-9;   // [rad]
+  constexpr double kMaxSpeed = 50.0;  // [m/s]
+  return a.cos_h == 1.0 && std::fabs(a.sin_h) <= kAligned && b.cos_h == 1.0 &&
+         std::fabs(b.sin_h) <= kAligned && std::fabs(a.speed) <= kMaxSpeed &&
+         std::fabs(b.speed) <= kMaxSpeed && dt > 0.0 && dt <= 1.0 && std::isfinite(a.x) &&
          std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
          std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
 // The rest of handle_collisions for a pair that passed the broad phase: impacts and crashes.
 void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
-  if (AlignedAndApart(a, b)) return;  // the polygon test would change nothing
+  if (AlignedAndApart(a, b, dt)) return;  // the polygon test would change nothing
   const Point disp_a = {a.vx() * dt, a.vy() * dt};
   const Point disp_b = {b.vx() * dt, b.vy() * dt};
   const SatResult sat =

@@ -38,6 +38,22 @@ TEST_CASE("a turned vehicle reaches across more than a width", "[env][collision]
   CHECK(b.crashed);
 }
 
+TEST_CASE("nearly aligned: a turn of 1e-3 rad reaches across, 1e-10 rad does not",
+          "[env][collision]") {
+  // The rectangle turned by t spans cos t + 2.5 sin t to each side: 1.0025 m for t = 1e-3, more
+  // than the 1.001 m to the other vehicle's edge at 2.001 m; for t = 1e-10 it stays below.
+  for (const double turn : {1e-3, -1e-3, 1e-10, -1e-10}) {
+    for (const bool turned_first : {true, false}) {
+      Vehicle a = VehicleAt(100.0, 4.0, turned_first ? turn : 0.0, 25.0);
+      Vehicle b = VehicleAt(100.5, 6.001, turned_first ? 0.0 : turn, 24.0);
+      HandleCollision(a, b, 1.0 / 15);
+      const bool expected = std::fabs(turn) > 1e-6;
+      CHECK(a.crashed == expected);
+      CHECK(b.crashed == expected);
+    }
+  }
+}
+
 TEST_CASE("an overlap pushes the two vehicles apart along the separating axis",
           "[env][collision]") {
   Vehicle a = VehicleAt(100.0, 4.0, 0.0, 20.0);
@@ -59,7 +75,8 @@ TEST_CASE("the pruned collision pass equals testing every pair in road order", "
     std::vector<Vehicle> vehicles;
     for (int i = 0; i < n; ++i) {
       // Dense and often turned, so that many pairs pass the broad phase and some overlap.
-      const double heading = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.3, 0.3);
+      const double headings[] = {0.0, 0.0, rng.Uniform(-1e-9, 1e-9), rng.Uniform(-0.3, 0.3)};
+      const double heading = headings[rng.Integers(std::size(headings))];
       vehicles.push_back(
           VehicleAt(rng.Uniform(0.0, 60.0),
                     4.0 * static_cast<double>(rng.Integers(3)) + rng.Uniform(-1.5, 1.5), heading,
