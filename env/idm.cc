@@ -24,11 +24,23 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
   return kIdmDistanceWanted + ego.speed * kIdmTimeWanted + ego.speed * dv / kTwoSqrtAb;
 }
 
-// The free-road term a (1 - (v / v0)^delta) of IdmAcceleration.
-double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit) {
+// v / v0 of the free-road term: the speed over the target speed clipped to the speed limit.
+double SpeedRatio(const Vehicle& ego, double speed_limit) {
   const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
-  return kIdmComfortAccMax *
-         (1 - Pow(PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed)), delta));
+  return PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed));
+}
+
+// The free-road term a (1 - (v / v0)^delta) of IdmAcceleration, given (v / v0)^delta.
+double FreeTerm(double ratio_power) { return kIdmComfortAccMax * (1 - ratio_power); }
+
+double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit) {
+  return FreeTerm(Pow(SpeedRatio(ego, speed_limit), delta));
+}
+
+// The interaction term a (d* / d)^2 that IDM subtracts for a front vehicle.
+[[gnu::always_inline]] inline double InteractionTerm(const Vehicle& ego, const Vehicle& front) {
+  const double d = front.x - ego.x;
+  return kIdmComfortAccMax * Pow2(DesiredGap(ego, front) / NotZero(d));
 }
 
 // IdmAcceleration(&ego, front, ...) given its free-road term (one pow for all fronts). Inlined:
@@ -36,10 +48,7 @@ double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit)
 [[gnu::always_inline]] inline double IdmAccelerationFrom(double free_acceleration,
                                                          const Vehicle& ego, const Vehicle* front) {
   double acceleration = free_acceleration;
-  if (front != nullptr) {
-    const double d = front->x - ego.x;
-    acceleration -= kIdmComfortAccMax * Pow2(DesiredGap(ego, *front) / NotZero(d));
-  }
+  if (front != nullptr) acceleration -= InteractionTerm(ego, *front);
   return acceleration;
 }
 
@@ -124,22 +133,17 @@ void ChangeLanePolicy(std::vector<Vehicle>& vehicles, int self, double free_acce
 
 bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
                           double speed_limit, double threshold) {
-  const double target_speed = Clip(ego.target_speed, 0.0, speed_limit);
-  const double x = PyMax(ego.speed, 0.0) / std::fabs(NotZero(target_speed));
+  const double x = SpeedRatio(ego, speed_limit);
+  const double interaction = InteractionTerm(ego, front);
   double pow_lo = 0.0;
   double pow_hi = 0.0;
   if (x != 1.0 && PowBounds(x, delta, pow_lo, pow_hi)) {
-    // The acceleration a (1 - p) - interaction is evaluated with rounded operations, each
-    // monotonic, so p's bounds bound it; the interaction term is computed as IdmAccelerationFrom
-    // computes it.
-    const double interaction =
-        kIdmComfortAccMax * Pow2(DesiredGap(ego, front) / NotZero(front.x - ego.x));
-    const double highest = kIdmComfortAccMax * (1 - pow_lo) - interaction;
-    const double lowest = kIdmComfortAccMax * (1 - pow_hi) - interaction;
-    if (highest < threshold) return true;
-    if (!(lowest < threshold)) return false;
+    // The acceleration FreeTerm(p) - interaction is evaluated with rounded operations, each
+    // monotonic in p, so p's bounds bound it.
+    if (FreeTerm(pow_lo) - interaction < threshold) return true;
+    if (!(FreeTerm(pow_hi) - interaction < threshold)) return false;
   }
-  return IdmAcceleration(&ego, &front, delta, speed_limit) < threshold;
+  return FreeTerm(Pow(x, delta)) - interaction < threshold;
 }
 
 double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, double speed_limit) {
