@@ -1,5 +1,6 @@
 # fullcycle_env: the native highway model. No LibTorch; knows nothing of agents.
 set(FULLCYCLE_ENV_SOURCES
+  certified_pow.cc
   collision.cc
   config.cc
   dynamics.cc

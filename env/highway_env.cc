@@ -130,7 +130,7 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   for (Vehicle& v : vehicles) {
     if (v.kind == VehicleKind::kEgo) EgoControl(v, ego_params_);
   }
-  ActTraffic(vehicles, road_, lane_index_);
+  ActTraffic(vehicles, road_, lane_index_, traffic_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
   const double dt = 1.0 / config_.simulation_frequency;
   for (Vehicle& v : vehicles) {

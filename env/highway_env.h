@@ -9,6 +9,7 @@
 #include "env/collision.h"
 #include "env/config.h"
 #include "env/dynamics.h"
+#include "env/idm.h"
 #include "env/neighbours.h"
 #include "env/numpy_rng.h"
 #include "env/types.h"
@@ -81,6 +82,7 @@ class HighwayEnv : public Env {
   // (nothing moves after it) until a reset, set_state or a change of the vehicle list.
   bool x_order_current_ = false;
   LaneIndex lane_index_;         // per-frame scratch of the neighbour search
+  TrafficScratch traffic_;       // per-frame scratch of the traffic decisions
   CollisionScratch collisions_;  // per-frame scratch of the collision pass
 };
 

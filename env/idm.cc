@@ -5,6 +5,7 @@
 #include <cmath>
 #include <utility>
 
+#include "env/certified_pow.h"
 #include "env/dynamics.h"
 #include "env/math_util.h"
 
@@ -153,14 +154,16 @@ double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, d
 
 namespace {
 
-// IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration.
+// IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration, given
+// (v / v0)^delta of its free-road term.
 [[gnu::always_inline]] inline void IdmAct(std::vector<Vehicle>& vehicles, int self,
-                                          const Road& road, const LaneIndex& lanes) {
+                                          double ratio_power, const Road& road,
+                                          const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.crashed) return;
   // Every acceleration of this vehicle in this decision shares one free-road term, and the one
   // behind its own front vehicle is needed twice (the lane change policy changes neither).
-  const double free_acceleration = IdmFreeAcceleration(me, me.delta, road.speed_limit);
+  const double free_acceleration = FreeTerm(ratio_power);
   const Neighbours own = lanes.FindOnOwnLane(vehicles, self);
   const double own_acceleration =
       IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
@@ -177,11 +180,29 @@ namespace {
 
 }  // namespace
 
-void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes) {
-  const int n = static_cast<int>(vehicles.size());
+void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes,
+                TrafficScratch& scratch) {
+  // The free-road terms' powers first, in one batch: acting changes no speed, target speed or
+  // exponent.
+  const std::size_t count = vehicles.size();
+  const auto size = static_cast<std::size_t>(CertifiedPowSize(static_cast<int>(count)));
+  scratch.speed_ratio.resize(size, 1.0);
+  scratch.delta.resize(size, 1.0);
+  scratch.ratio_power.resize(size);
+  for (std::size_t i = 0; i < count; ++i) {
+    const Vehicle& v = vehicles[i];
+    const bool acts = v.kind == VehicleKind::kIdm && !v.crashed;
+    scratch.speed_ratio[i] = acts ? SpeedRatio(v, road.speed_limit) : 1.0;
+    scratch.delta[i] = v.delta;
+  }
+  const int n = static_cast<int>(count);
+  CertifiedPow(scratch.speed_ratio.data(), scratch.delta.data(), scratch.ratio_power.data(), n);
   for (int i = 0; i < n; ++i) {
-    if (vehicles[static_cast<std::size_t>(i)].kind == VehicleKind::kIdm) {
-      IdmAct(vehicles, i, road, lanes);
+    const auto k = static_cast<std::size_t>(i);
+    if (vehicles[k].kind == VehicleKind::kIdm) {
+      const double power =
+          PowFromCertified(scratch.ratio_power[k], scratch.speed_ratio[k], scratch.delta[k]);
+      IdmAct(vehicles, i, power, road, lanes);
     }
   }
 }

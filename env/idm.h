@@ -31,8 +31,16 @@ double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, d
 bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta,
                           double speed_limit, double threshold);
 
+// Reusable buffers of ActTraffic (no allocation per frame once warm).
+struct TrafficScratch {
+  std::vector<double> speed_ratio;  // per vehicle: v / v0 of its free-road term (1: not acting)
+  std::vector<double> delta;        // per vehicle: its IDM exponent
+  std::vector<double> ratio_power;  // (v / v0)^delta, for all vehicles at once
+};
+
 // IDMVehicle.act (lane-change decision, steering and acceleration) for every IDM vehicle, in road
 // order.
-void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes);
+void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes,
+                TrafficScratch& scratch);
 
 }  // namespace fullcycle::env

@@ -5,3 +5,6 @@ fullcycle_add_test(neighbours_test neighbours_test.cc LIBS fullcycle_env)
 fullcycle_add_test(collision_test collision_test.cc LIBS fullcycle_env)
 fullcycle_add_test(idm_test idm_test.cc LIBS fullcycle_env)
 fullcycle_exact_math(math_util_test)
+# libquadmath (GCC's own) for the quad-precision check of the kernel's tables.
+fullcycle_add_test(certified_pow_test certified_pow_test.cc LIBS fullcycle_env quadmath)
+fullcycle_exact_math(certified_pow_test)

@@ -1,0 +1,130 @@
+// The certified pow kernel: what it decides is glibc's pow bit for bit on every path, it
+// decides most realistic arguments, and its tables are as accurate as its error bound assumes.
+#include "env/certified_pow.h"
+
+#include <quadmath.h>
+
+#include <bit>
+#include <catch2/catch.hpp>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "env/numpy_rng.h"
+
+namespace fullcycle::env {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
+
+struct Arguments {
+  std::vector<double> x, y;
+};
+
+// Arguments like IDM's (speed ratios around 1, exponents in [3.5, 4.5]), the kernel's whole
+// range and beyond it, and the special values.
+Arguments SampleArguments(int count) {
+  NumpyRng rng(7);
+  Arguments a;
+  for (int i = 0; i < count; ++i) {
+    double x = rng.Uniform(0.0, 1.6);
+    double y = rng.Uniform(3.5, 4.5);
+    if (i % 3 == 1) x = std::ldexp(rng.Uniform(1.0, 2.0), static_cast<int>(rng.Integers(20)) - 10);
+    if (i % 5 == 2) y = rng.Uniform(0.5, 9.0);
+    if (i % 7 == 3) y = static_cast<double>(rng.Integers(10));
+    a.x.push_back(x);
+    a.y.push_back(y);
+  }
+  const double specials[] = {0.0,  -0.0,  1.0,  -1.0, 2.0,    0.5,       0x1p-8, 0x1p8,
+                             kInf, -kInf, kNaN, -2.5, 1e-310, 0x1p-1074, 1e300,  1.0 + 0x1p-52};
+  for (double x : specials) {
+    for (double y : {1.0, 8.0, 3.7, 0.0, -2.0, 0.5, kNaN, kInf, 1e10, 4.0 + 0x1p-50}) {
+      a.x.push_back(x);
+      a.y.push_back(y);
+    }
+  }
+  return a;
+}
+
+TEST_CASE("CertifiedPow decides only glibc's pow, on every path", "[pow]") {
+  // This file is compiled with -fno-builtin-pow, so std::pow below is glibc's.
+  const Arguments a = SampleArguments(1000000);
+  const int n = static_cast<int>(a.x.size());
+  const auto size = static_cast<std::size_t>(CertifiedPowSize(n));
+  REQUIRE(size >= a.x.size());
+  REQUIRE(size % 8 == 0);
+  std::vector<double> x = a.x;
+  std::vector<double> y = a.y;
+  x.resize(size, kNaN);  // padding: any value
+  y.resize(size, 2.0);
+  for (PowPath path : {PowPath::kAuto, PowPath::kAvx512, PowPath::kAvx2, PowPath::kNone}) {
+    if (!PowPathAvailable(path)) {
+      CHECK_THROWS_AS(CertifiedPow(x.data(), y.data(), std::vector<double>(size).data(), n, path),
+                      std::invalid_argument);
+      continue;
+    }
+    CAPTURE(static_cast<int>(path));
+    std::vector<double> out(size);
+    CertifiedPow(x.data(), y.data(), out.data(), n, path);
+    int wrong = 0;
+    int decided = 0;
+    int realistic = 0;
+    int realistic_decided = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double expected = std::pow(x[k], y[k]);
+      if (Bits(PowFromCertified(out[k], x[k], y[k])) != Bits(expected)) ++wrong;
+      if (!std::isnan(out[k])) {
+        ++decided;
+        if (Bits(out[k]) != Bits(expected)) ++wrong;
+      }
+      if (x[k] >= 0.5 && x[k] <= 1.5 && x[k] != 1.0 && y[k] >= 3.5 && y[k] <= 4.5) {
+        ++realistic;
+        realistic_decided += std::isnan(out[k]) ? 0 : 1;
+      }
+    }
+    CHECK(wrong == 0);
+    REQUIRE(realistic > 100000);
+    if (path == PowPath::kNone) {
+      CHECK(decided == 0);
+    } else {
+      // The certificate's 0.46 ULP window passes 92% of arguments in theory.
+      CHECK(realistic_decided > 0.88 * realistic);
+      CHECK(realistic_decided < 0.96 * realistic);
+    }
+  }
+}
+
+TEST_CASE("CertifiedPow decides pow(1, y) for every y, NaN included", "[pow]") {
+  if (!PowPathAvailable(PowPath::kAvx2)) return;
+  std::vector<double> x(8, 1.0);
+  std::vector<double> y = {kNaN, kInf, -kInf, 0.0, 1e300, -3.5, 4.2, 1e-300};
+  std::vector<double> out(8);
+  CertifiedPow(x.data(), y.data(), out.data(), 8, PowPath::kAvx2);
+  for (double v : out) CHECK(Bits(v) == Bits(1.0));
+}
+
+TEST_CASE("CertifiedPow's tables are within 2^-64 of log and exp2", "[pow]") {
+  const detail::PowTables& t = detail::GetPowTables();
+  for (int j = 0; j < detail::PowTables::kSize; ++j) {
+    CAPTURE(j);
+    const __float128 log_inv_c = -logq(static_cast<__float128>(t.inv_c[j]));
+    const __float128 log_table =
+        static_cast<__float128>(t.log_inv_c_hi[j]) + static_cast<__float128>(t.log_inv_c_lo[j]);
+    CHECK(std::fabs(static_cast<double>(log_table - log_inv_c)) <= 0x1p-64);
+    const __float128 exp2 = exp2q(static_cast<__float128>(j) / detail::PowTables::kSize);
+    const __float128 exp2_table =
+        static_cast<__float128>(t.exp2_hi[j]) + static_cast<__float128>(t.exp2_lo[j]);
+    CHECK(std::fabs(static_cast<double>((exp2_table - exp2) / exp2)) <= 0x1p-64);
+    // r = m c - 1 within 1/33 over the row's mantissas [1 + j/16, 1 + (j+1)/16).
+    for (const double m : {1.0 + j / 16.0, 1.0 + (j + 1) / 16.0}) {
+      CHECK(std::fabs(m * t.inv_c[j] - 1.0) <= 1.0 / 33 + 1e-15);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace fullcycle::env
