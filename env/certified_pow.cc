@@ -71,17 +71,19 @@ constexpr double kExpSeries[kExpTerms] = {1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.
                                           1.0 / 24,    1.0 / 6,    1.0 / 2};
 
 // s + e = a + b exactly (Knuth's two-sum: any magnitudes).
-[[gnu::always_inline]] inline void TwoSum(double a, double b, double& s, double& e) {
+inline void TwoSum(double a, double b, double& s, double& e) {
   s = a + b;
   const double b_part = s - a;
   e = (a - (s - b_part)) + (b - b_part);
 }
 
 // The kernel: out[i] is glibc's pow(x[i], y[i]) or, where the estimate does not decide it, NaN.
-// Branch-free (selects, no nested conditional expressions), so that GCC vectorises it; inlined
-// into one function per instruction set below.
-[[gnu::always_inline]] inline void Kernel(const double* __restrict x, const double* __restrict y,
-                                          double* __restrict out, int n) {
+// Branch-free (selects, no nested conditional expressions), so that GCC vectorises it; flattened
+// into one function per instruction set below. (Not always_inline: built with a -march above
+// x86-64-v3 it cannot inline into the v3 function, which then calls it: the binary needs that
+// -march's CPU anyway.)
+inline void Kernel(const double* __restrict x, const double* __restrict y, double* __restrict out,
+                   int n) {
   const PowTables& t = detail::GetPowTables();
   constexpr double kLn2Hi = 0x1.62e42fefa3800p-1;  // ln 2 = hi + lo, hi with 42 bits: e hi exact
   constexpr double kLn2Lo = 0x1.ef35793c76730p-45;
@@ -157,13 +159,13 @@ constexpr double kExpSeries[kExpTerms] = {1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.
   }
 }
 
-[[gnu::target("arch=x86-64-v4")]] void KernelAvx512(const double* x, const double* y, double* out,
-                                                    int n) {
+[[gnu::target("arch=x86-64-v4"), gnu::flatten]] void KernelAvx512(const double* x, const double* y,
+                                                                  double* out, int n) {
   Kernel(x, y, out, n);
 }
 
-[[gnu::target("arch=x86-64-v3")]] void KernelAvx2(const double* x, const double* y, double* out,
-                                                  int n) {
+[[gnu::target("arch=x86-64-v3"), gnu::flatten]] void KernelAvx2(const double* x, const double* y,
+                                                                double* out, int n) {
   Kernel(x, y, out, n);
 }
 
