@@ -10,10 +10,12 @@
 #include <exception>
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "env/certified_pow.h"
 #include "env/config.h"
 #include "lib/attack_config_yaml.h"
 #include "lib/env_config_yaml.h"
@@ -158,6 +160,13 @@ int Main(int argc, char** argv) {
   }
   spdlog::set_default_logger(spdlog::stderr_color_mt("fullcycle-sim"));
   spdlog::set_pattern("%n: %v");
+  try {
+    (void)
+        fullcycle::env::AutoPowPath();  // a bad FULLCYCLE_POW_KERNEL, before any output is written
+  } catch (const std::invalid_argument& error) {
+    std::cerr << "fullcycle-sim: " << error.what() << "\n";
+    return kExitBadInput;
+  }
   try {
     Run(options);
   } catch (const lib::ConfigError& error) {

@@ -24,8 +24,11 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 
 namespace fullcycle::env {
 
@@ -169,20 +172,49 @@ inline void Kernel(const double* __restrict x, const double* __restrict y, doubl
   Kernel(x, y, out, n);
 }
 
-PowPath Resolve(PowPath path) {
-  if (path != PowPath::kAuto) {
-    if (!PowPathAvailable(path)) {
-      throw std::invalid_argument("CertifiedPow: this CPU lacks the instructions of the path");
-    }
-    return path;
+PowPath Checked(PowPath path) {
+  if (!PowPathAvailable(path)) {
+    throw std::invalid_argument(std::string("CertifiedPow: this CPU lacks the instructions of ") +
+                                PowPathName(path));
   }
-  static const PowPath best = PowPathAvailable(PowPath::kAvx512) ? PowPath::kAvx512
-                              : PowPathAvailable(PowPath::kAvx2) ? PowPath::kAvx2
-                                                                 : PowPath::kNone;
-  return best;
+  return path;
+}
+
+PowPath Resolve(PowPath path) {
+  if (path != PowPath::kAuto) return Checked(path);
+  static const PowPath selected = AutoPowPath();
+  return selected;
 }
 
 }  // namespace
+
+const char* PowPathName(PowPath path) {
+  switch (path) {
+    case PowPath::kAuto:
+      return "auto";
+    case PowPath::kAvx512:
+      return "avx512";
+    case PowPath::kAvx2:
+      return "avx2";
+    case PowPath::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+PowPath AutoPowPath() {
+  const char* chosen = std::getenv("FULLCYCLE_POW_KERNEL");
+  if (chosen != nullptr && *chosen != '\0') {
+    for (PowPath path : {PowPath::kAvx512, PowPath::kAvx2, PowPath::kNone}) {
+      if (std::string_view(chosen) == PowPathName(path)) return Checked(path);
+    }
+    throw std::invalid_argument(std::string("FULLCYCLE_POW_KERNEL=") + chosen +
+                                ": expected avx512, avx2 or none (or unset: the best available)");
+  }
+  return PowPathAvailable(PowPath::kAvx512) ? PowPath::kAvx512
+         : PowPathAvailable(PowPath::kAvx2) ? PowPath::kAvx2
+                                            : PowPath::kNone;
+}
 
 bool PowPathAvailable(PowPath path) {
   switch (path) {

@@ -11,7 +11,7 @@ namespace fullcycle::env {
 
 // The code paths of CertifiedPow (all give the same bits, or NaN where they do not decide).
 enum class PowPath {
-  kAuto,    // the best this CPU runs: kAvx512, else kAvx2, else kNone
+  kAuto,    // AutoPowPath()
   kAvx512,  // the kernel built for x86-64-v4 (8 lanes)
   kAvx2,    // the same kernel built for x86-64-v3 (AVX2 and FMA, 4 lanes)
   kNone,    // no kernel: every element undecided
@@ -19,6 +19,15 @@ enum class PowPath {
 
 // Whether this CPU has the instructions of `path` (kAuto and kNone: always).
 bool PowPathAvailable(PowPath path);
+
+// "auto", "avx512", "avx2" or "none".
+const char* PowPathName(PowPath path);
+
+// What kAuto means: the path named by the environment variable FULLCYCLE_POW_KERNEL (avx512,
+// avx2 or none; for benchmarks, the results are the same) or, unset, the best this CPU runs:
+// kAvx512, else kAvx2, else kNone. Throws std::invalid_argument for another value or a path the
+// CPU lacks. CertifiedPow reads it once per process.
+PowPath AutoPowPath();
 
 // The elements CertifiedPow reads and writes for n arguments: n rounded up to whole vectors.
 int CertifiedPowSize(int n);

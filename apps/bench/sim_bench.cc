@@ -10,6 +10,7 @@
 
 #include "apps/bench/median.h"
 #include "apps/bench/sim_cases.h"
+#include "env/certified_pow.h"
 
 namespace fullcycle::apps {
 namespace {
@@ -45,6 +46,8 @@ void AddSimBenchCommand(CLI::App& app) {
   cmd->add_option("--trials", trials, "Trials per case (median reported)")
       ->check(CLI::PositiveNumber);
   cmd->callback([] {
+    std::printf("IDM pow kernel: %s (FULLCYCLE_POW_KERNEL=avx512|avx2|none selects one)\n",
+                env::PowPathName(env::AutoPowPath()));
     std::printf("%-58s %14s %12s %10s\n", "case", "median/s", "best/s", "episodes");
     for (const SimCase& c : SimCases()) {
       std::vector<double> rates;

@@ -7,6 +7,7 @@
 #include <bit>
 #include <catch2/catch.hpp>
 #include <cstdint>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -105,6 +106,20 @@ TEST_CASE("CertifiedPow decides pow(1, y) for every y, NaN included", "[pow]") {
   std::vector<double> out(8);
   CertifiedPow(x.data(), y.data(), out.data(), 8, PowPath::kAvx2);
   for (double v : out) CHECK(Bits(v) == Bits(1.0));
+}
+
+TEST_CASE("FULLCYCLE_POW_KERNEL selects the automatic path", "[pow]") {
+  setenv("FULLCYCLE_POW_KERNEL", "none", 1);
+  CHECK(AutoPowPath() == PowPath::kNone);
+  setenv("FULLCYCLE_POW_KERNEL", "avx2", 1);
+  if (PowPathAvailable(PowPath::kAvx2)) CHECK(AutoPowPath() == PowPath::kAvx2);
+  setenv("FULLCYCLE_POW_KERNEL", "fast", 1);
+  CHECK_THROWS_WITH(AutoPowPath(), Catch::Contains("expected avx512, avx2 or none"));
+  unsetenv("FULLCYCLE_POW_KERNEL");
+  const PowPath best = PowPathAvailable(PowPath::kAvx512) ? PowPath::kAvx512
+                       : PowPathAvailable(PowPath::kAvx2) ? PowPath::kAvx2
+                                                          : PowPath::kNone;
+  CHECK(AutoPowPath() == best);
 }
 
 TEST_CASE("CertifiedPow's tables are within 2^-64 of log and exp2", "[pow]") {

@@ -7,8 +7,10 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <vector>
 
+#include "env/certified_pow.h"
 #include "golden_files.h"
 #include "lib/env_config_yaml.h"
 #include "lib/trajectory_compare.h"
@@ -90,6 +92,35 @@ TEST_CASE("every golden trajectory replays exactly through fullcycle-sim", "[dif
     const auto mismatch = CompareRecords(golden.records, produced.records);
     if (mismatch) FAIL_CHECK(FormatMismatch(*mismatch, path));
   }
+}
+
+TEST_CASE("FULLCYCLE_POW_KERNEL changes no bit of a replay, and a bad value is bad input",
+          "[differential]") {
+  const testing::TempDir dir;
+  const std::string out = dir.File("out.jsonl");
+  for (const char* name : {"v0_s1.jsonl", "fast_s3.jsonl"}) {
+    for (const char* path : {"none", "avx2"}) {
+      if (std::string_view(path) == "avx2" && !env::PowPathAvailable(env::PowPath::kAvx2)) continue;
+      INFO(name << " with FULLCYCLE_POW_KERNEL=" << path);
+      const TrajectoryFile golden = ReadTrajectoryFile(GoldenFile(name));
+      const std::string config = dir.File("config.yaml");
+      std::ofstream(config) << EnvSectionToYamlText(golden.replay.env);
+      setenv("FULLCYCLE_POW_KERNEL", path, 1);
+      const RunResult run = RunSim(dir, ReplayArgs(golden.replay, config, out));
+      unsetenv("FULLCYCLE_POW_KERNEL");
+      INFO(run.err);
+      REQUIRE(run.exit_code == 0);
+      const auto mismatch = CompareRecords(golden.records, ReadTrajectoryFile(out).records);
+      if (mismatch) FAIL_CHECK(FormatMismatch(*mismatch, name));
+      std::filesystem::remove(out);
+    }
+  }
+  setenv("FULLCYCLE_POW_KERNEL", "fastest", 1);
+  const RunResult run = RunSim(dir, {"--seed", "0", "--actions", "1", "--out", out});
+  unsetenv("FULLCYCLE_POW_KERNEL");
+  CHECK(run.exit_code == 2);
+  CHECK_THAT(run.err, StartsWith("fullcycle-sim: FULLCYCLE_POW_KERNEL=fastest: expected avx512"));
+  CHECK_FALSE(std::filesystem::exists(out));
 }
 
 TEST_CASE("preset defaults replay without a config file or --steps", "[differential]") {
