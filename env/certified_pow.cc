@@ -7,9 +7,10 @@
 //   within 2^-64 (certified_pow_test checks every entry against quad precision), the series'
 //   truncation after r^12 below 2^-69, the rounding of its evaluation and of the low-part sum
 //   below 2^-66: log x within 2^-63.4 absolute, so y log x within 2^-60.4 (y <= 8).
-// - exp: y log x = k ln2 / 16 + r' with |r'| <= ln2 / 32, the reduction exact (fma, see below)
-//   up to 2^-100; exp(r') by its series to r'^8 (truncation below 2^-68) within 2^-62.9; the
-//   table's 2^(j/16) within 2^-64; the final product's roundings within 2^-62.4.
+// - exp: y log x = k ln2 / 16 + r' with |r'| <= ln2 / 32 + 2^-13.5 (k rounds z_hi alone), the
+//   reduction z_hi - k hi exact (fma, see below), the roundings of z_lo and z_lo - k lo below
+//   2^-66; exp(r') by its series to r'^8 (truncation below 2^-68) within 2^-62.9; the table's
+//   2^(j/16) within 2^-64; the final product's roundings within 2^-62.4.
 // Together |D - x^y| <= 2^-59.8 x^y, at most 0.01 ULP of the result.
 //
 // glibc's pow (sysdeps/ieee754/dbl-64/e_pow.c) documents its error as ulperr_exp + |y ln x|
@@ -19,6 +20,8 @@
 // within 0.47 ULP of c and every other double is over 0.53 ULP from x^y, more than glibc's
 // error: glibc returns c. About 92% of arguments pass; the others (and every argument outside
 // the ranges above) are left NaN, for std::pow itself.
+//
+// All of it assumes round-to-nearest, the default mode, which nothing in this project changes.
 #include "env/certified_pow.h"
 
 #include <bit>
@@ -39,7 +42,7 @@ const PowTables& GetPowTables() {
     PowTables t{};
     for (int j = 0; j < PowTables::kSize; ++j) {
       // c near 1 / m for the mantissas m in [1 + j/16, 1 + (j+1)/16): r = m c - 1 stays within
-      // 1/33. long double log and exp2 are within an ULP of 2^-64 (checked by the test).
+      // 1/33. long double log and exp2 give them within 2^-64 (the test checks each entry).
       t.inv_c[j] = 32.0 / (33 + 2 * j);
       const long double log_inv_c = -std::log(static_cast<long double>(t.inv_c[j]));
       t.log_inv_c_hi[j] = static_cast<double>(log_inv_c);
@@ -128,8 +131,8 @@ inline void Kernel(const double* __restrict x, const double* __restrict y, doubl
     // is a multiple of 2^-58, k hi of 2^-57, and the difference is below 2^-5.
     const double k_shifted = z_hi * kInvStep + kRoundShift;
     const double kd = k_shifted - kRoundShift;
-    const std::int64_t k =
-        std::bit_cast<std::int64_t>(k_shifted) - std::bit_cast<std::int64_t>(kRoundShift);
+    const auto k = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(k_shifted) -
+                                             std::bit_cast<std::uint64_t>(kRoundShift));
     double r_hi, r_lo;
     TwoSum(std::fma(-kd, kStepHi, z_hi), z_lo - kd * kStepLo, r_hi, r_lo);
     // exp(r') = 1 + r_hi + r_lo (1 + r_hi) + r_hi^2 w(r_hi).
@@ -145,7 +148,7 @@ inline void Kernel(const double* __restrict x, const double* __restrict y, doubl
     const double product_hi = scale_hi * exp_hi;
     const double product_lo = std::fma(scale_hi, exp_hi, -product_hi) + scale_hi * exp_lo +
                               scale_lo * exp_hi + scale_lo * exp_lo;
-    const double nearest = product_hi + product_lo;               // c, in [0.97, 1.97]
+    const double nearest = product_hi + product_lo;               // c, in [0.978, 1.96]
     const double residual = product_lo - (nearest - product_hi);  // D - c, exactly
     const std::uint64_t nearest_bits = std::bit_cast<std::uint64_t>(nearest);
     const double ulp =
@@ -156,7 +159,7 @@ inline void Kernel(const double* __restrict x, const double* __restrict y, doubl
     // The scaling by 2^(k div 16) is exact: the result is a normal double in [2^-65, 2^65].
     const double value =
         std::bit_cast<double>(nearest_bits + (static_cast<std::uint64_t>(k >> 4) << 52));
-    const bool one = xi == 1.0;  // pow(1, y) is 1 for every y (C Annex F)
+    const bool one = (xi == 1.0) & (yi == yi);  // pow(1, y) is 1 for every y but a NaN (Pow)
     const double certified = in_range & decided ? value : kUndecided;
     out[i] = one ? 1.0 : certified;
   }

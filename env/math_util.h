@@ -139,11 +139,12 @@ inline double Pow2(double x) {
   return CallLibm(LibmFunction::kPow, x, 2.0);
 }
 
-// std::pow(x, y), without the call for x == 1: C's Annex F (and glibc) defines pow(+1, y) as 1
-// for every y, NaN included. IDM's (v / v0)^delta hits it whenever a vehicle drives exactly at
-// its target speed (traffic starts there and keeps it while nothing is ahead).
+// std::pow(x, y), without the call for x == 1 and a y that is no NaN: C's Annex F (and glibc)
+// defines pow(+1, y) as 1 for every such y (and a quiet NaN y; glibc returns a quiet NaN for a
+// signalling one, so NaNs go to the call). IDM's (v / v0)^delta hits it whenever a vehicle drives
+// exactly at its target speed (traffic starts there and keeps it while nothing is ahead).
 inline double Pow(double x, double y) {
-  return x == 1.0 ? 1.0 : CallLibm(LibmFunction::kPow, x, y);
+  return x == 1.0 && y == y ? 1.0 : CallLibm(LibmFunction::kPow, x, y);
 }
 
 // sqrt(dx*dx + dy*dy): what np.linalg.norm gives for a 2-vector.

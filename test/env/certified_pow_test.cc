@@ -99,13 +99,29 @@ TEST_CASE("CertifiedPow decides only glibc's pow, on every path", "[pow]") {
   }
 }
 
-TEST_CASE("CertifiedPow decides pow(1, y) for every y, NaN included", "[pow]") {
-  if (!PowPathAvailable(PowPath::kAvx2)) return;
-  std::vector<double> x(8, 1.0);
-  std::vector<double> y = {kNaN, kInf, -kInf, 0.0, 1e300, -3.5, 4.2, 1e-300};
-  std::vector<double> out(8);
-  CertifiedPow(x.data(), y.data(), out.data(), 8, PowPath::kAvx2);
-  for (double v : out) CHECK(Bits(v) == Bits(1.0));
+TEST_CASE("CertifiedPow decides pow(1, y) but for a NaN y, and a signalling NaN is not 1",
+          "[pow]") {
+  const double signalling = std::numeric_limits<double>::signaling_NaN();
+  std::vector<double> y = {kInf, -kInf, 0.0, 1e300, -3.5, 4.2, 1e-300, -0.0, kNaN, signalling};
+  const int n = static_cast<int>(y.size());
+  y.resize(static_cast<std::size_t>(CertifiedPowSize(n)), 1.0);
+  std::vector<double> x(y.size(), 1.0);
+  std::vector<double> out(y.size());
+  for (PowPath path : {PowPath::kAvx512, PowPath::kAvx2}) {
+    if (!PowPathAvailable(path)) continue;
+    CAPTURE(static_cast<int>(path));
+    CertifiedPow(x.data(), y.data(), out.data(), n, path);
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      CAPTURE(y[k]);
+      CHECK(Bits(PowFromCertified(out[k], 1.0, y[k])) == Bits(std::pow(1.0, y[k])));
+      CHECK(std::isnan(out[k]) == std::isnan(y[k]));  // decided exactly for the non-NaN y
+    }
+  }
+  // glibc: a quiet NaN for a signalling one (which Pow's shortcut must therefore not take).
+  CHECK(std::isnan(std::pow(1.0, signalling)));
+  CHECK(Bits(Pow(1.0, signalling)) == Bits(std::pow(1.0, signalling)));
+  CHECK(Pow(1.0, kNaN) == 1.0);
 }
 
 TEST_CASE("FULLCYCLE_POW_KERNEL selects the automatic path", "[pow]") {
