@@ -160,9 +160,9 @@ int Main(int argc, char** argv) {
   }
   spdlog::set_default_logger(spdlog::stderr_color_mt("fullcycle-sim"));
   spdlog::set_pattern("%n: %v");
+  // A bad FULLCYCLE_POW_KERNEL is bad input, reported before any output is written.
   try {
-    (void)
-        fullcycle::env::AutoPowPath();  // a bad FULLCYCLE_POW_KERNEL, before any output is written
+    (void)fullcycle::env::AutoPowPath();
   } catch (const std::invalid_argument& error) {
     std::cerr << "fullcycle-sim: " << error.what() << "\n";
     return kExitBadInput;
