@@ -20,7 +20,19 @@ function(fullcycle_env_library target)
   # One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
   # kinematic step -> lane search), and inlining across them is worth about 3% of its time.
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  # Link-time optimisation of the model in Release builds: about 2.4% more simulator steps/s
+  # (fullcycle-bench sim, median of interleaved runs; bit-identical results). The objects hold
+  # GCC's intermediate code, so whatever links the library optimises it at link time.
+  if(FULLCYCLE_ENV_IPO)
+    set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+  endif()
 endfunction()
+
+include(CheckIPOSupported)
+check_ipo_supported(RESULT FULLCYCLE_ENV_IPO OUTPUT ipo_message LANGUAGES CXX)
+if(NOT FULLCYCLE_ENV_IPO)
+  message(STATUS "fullcycle_env: no link-time optimisation (${ipo_message})")
+endif()
 
 fullcycle_env_library(fullcycle_env)
 

@@ -70,7 +70,10 @@ class Checker {
   void StrictlyIncreasing(std::string_view key, const double* values, std::size_t count,
                           std::string_view shape) const {
     std::string list = "[";
-    for (std::size_t i = 0; i < count; ++i) list += (i ? ", " : "") + Num(values[i]);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i > 0) list += ", ";
+      list += Num(values[i]);
+    }
     list += "]";
     for (std::size_t i = 0; i < count; ++i) {
       if (!std::isfinite(values[i])) Fail(key, "must hold finite numbers, got " + list);
