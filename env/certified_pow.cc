@@ -15,11 +15,13 @@
 //
 // glibc's pow (sysdeps/ieee754/dbl-64/e_pow.c) documents its error as ulperr_exp + |y ln x|
 // relerr_log 2^53 ULP with ulperr_exp <= 0.511 ULP and relerr_log <= 1.5 2^-68 (the bounds
-// without FMA, the larger ones): within 0.513 ULP here. Let c be the double nearest D. When c
-// is no power of two (so both its neighbours are one ULP away) and |D - c| <= 0.46 ULP, x^y is
-// within 0.47 ULP of c and every other double is over 0.53 ULP from x^y, more than glibc's
-// error: glibc returns c. About 92% of arguments pass; the others (and every argument outside
-// the ranges above) are left NaN, for std::pow itself.
+// without FMA, the larger ones): within 0.513 ULP here, and within 0.5112 ULP where |y ln x|
+// <= 4.01 (where |z_hi| <= 4, z_hi the estimate of y log x below; IDM's powers are there, with
+// |y ln x| <= 4.5 ln 2). Let c be the double nearest D. When c is no power of two (so both its
+// neighbours are one ULP away) and |D - c| <= 0.46 ULP (0.475 ULP where |z_hi| <= 4), x^y is
+// within 0.47 (0.484) ULP of c and every other double is over 0.53 (0.516) ULP from x^y, more
+// than glibc's error: glibc returns c. About 92% of arguments pass (95% where |z_hi| <= 4); the
+// others (and every argument outside the ranges above) are left NaN, for std::pow itself.
 //
 // All of it assumes round-to-nearest, the default mode, which nothing in this project changes.
 #include "env/certified_pow.h"
@@ -97,7 +99,8 @@ inline void Kernel(const double* __restrict x, const double* __restrict y, doubl
   constexpr double kStepHi = 0x1.62e42fefa39efp-5;   // ln 2 / 16 = hi + lo
   constexpr double kStepLo = 0x1.abc9e3b39803fp-60;
   constexpr double kRoundShift = 0x1.8p52;  // adding it rounds to an integer in the low bits
-  constexpr double kCertifiedUlps = 0.46;
+  constexpr double kCertifiedUlps = 0.46;      // the window for |D - c|
+  constexpr double kCertifiedUlpsNear = 0.475;  // the window where |z_hi| <= 4
   for (int i = 0; i < n; ++i) {
     const double xi = x[i];
     const double yi = y[i];
@@ -154,8 +157,9 @@ inline void Kernel(const double* __restrict x, const double* __restrict y, doubl
     const double ulp =
         std::bit_cast<double>((nearest_bits & kExponentBits) - (std::uint64_t{52} << 52));
     const bool in_range = (xi >= 0x1p-8) & (xi <= 0x1p8) & (yi >= 1.0) & (yi <= 8.0);
+    const double window = std::fabs(z_hi) <= 4.0 ? kCertifiedUlpsNear : kCertifiedUlps;
     const bool decided =
-        ((nearest_bits & kMantissaBits) != 0) & (std::fabs(residual) <= kCertifiedUlps * ulp);
+        ((nearest_bits & kMantissaBits) != 0) & (std::fabs(residual) <= window * ulp);
     // The scaling by 2^(k div 16) is exact: the result is a normal double in [2^-65, 2^65].
     const double value =
         std::bit_cast<double>(nearest_bits + (static_cast<std::uint64_t>(k >> 4) << 52));
