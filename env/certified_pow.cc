@@ -1,6 +1,6 @@
 // Certified vector pow: see certified_pow.h. The kernel evaluates x^y = exp(y log x) in
-// double-double arithmetic (FMA products, exact two-sums, 16-entry tables), which a compiler
-// vectorises, and decides from that estimate which double glibc's pow returns.
+// double-double arithmetic (FMA products, exact two-sums, 16-entry tables) on 8 (AVX-512) or 4
+// (AVX2) arguments at a time, and decides from that estimate which double glibc's pow returns.
 //
 // Accuracy of the estimate D (for 2^-8 <= x <= 2^8, 1 <= y <= 8, so |y ln x| <= 44.4):
 // - log x = e ln2 - log c + log1p(r) with r = m c - 1 exact, |r| <= 1/33. The table's log c is
@@ -26,10 +26,13 @@
 // All of it assumes round-to-nearest, the default mode, which nothing in this project changes.
 #include "env/certified_pow.h"
 
+#include <immintrin.h>
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -78,106 +81,53 @@ constexpr int kExpTerms = 7;
 constexpr double kExpSeries[kExpTerms] = {1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.0 / 120,
                                           1.0 / 24,    1.0 / 6,    1.0 / 2};
 
-// s + e = a + b exactly (Knuth's two-sum: any magnitudes).
-inline void TwoSum(double a, double b, double& s, double& e) {
-  s = a + b;
-  const double b_part = s - a;
-  e = (a - (s - b_part)) + (b - b_part);
+// The kernel, once per instruction set: certified_pow_kernel.inc over each set's vectors. The
+// table lookups are where the two differ: AVX-512 holds a 16-entry table in two registers and
+// permutes (vpermt2pd); AVX2 loads the 4 entries one by one.
+#pragma GCC push_options
+#pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")
+namespace avx512 {
+
+constexpr int kWidth = 8;
+using Vec [[gnu::vector_size(64)]] = double;
+using Bits [[gnu::vector_size(64)]] = std::uint64_t;
+using Ints [[gnu::vector_size(64)]] = std::int64_t;
+
+inline Vec Fma(Vec a, Vec b, Vec c) {
+  return (Vec)_mm512_fmadd_pd((__m512d)a, (__m512d)b, (__m512d)c);
 }
 
-// The kernel: out[i] is glibc's pow(x[i], y[i]) or, where the estimate does not decide it, NaN.
-// Branch-free (selects, no nested conditional expressions), so that GCC vectorises it; flattened
-// into one function per instruction set below. (Not always_inline: built with a -march above
-// x86-64-v3 it cannot inline into the v3 function, which then calls it: the binary needs that
-// -march's CPU anyway.)
-inline void Kernel(const double* __restrict x, const double* __restrict y, double* __restrict out,
-                   int n) {
-  const PowTables& t = detail::GetPowTables();
-  constexpr double kLn2Hi = 0x1.62e42fefa3800p-1;  // ln 2 = hi + lo, hi with 42 bits: e hi exact
-  constexpr double kLn2Lo = 0x1.ef35793c76730p-45;
-  constexpr double kInvStep = 0x1.71547652b82fep+4;  // 16 / ln 2
-  constexpr double kStepHi = 0x1.62e42fefa39efp-5;   // ln 2 / 16 = hi + lo
-  constexpr double kStepLo = 0x1.abc9e3b39803fp-60;
-  constexpr double kRoundShift = 0x1.8p52;  // adding it rounds to an integer in the low bits
-  constexpr double kCertifiedUlps = 0.46;      // the window for |D - c|
-  constexpr double kCertifiedUlpsNear = 0.475;  // the window where |z_hi| <= 4
-  for (int i = 0; i < n; ++i) {
-    const double xi = x[i];
-    const double yi = y[i];
-    // log x: x = 2^e m, m in [1, 2); table row j from m's leading 4 fraction bits.
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(xi);
-    const std::uint64_t j = (bits >> 48) & 15;
-    const double m = std::bit_cast<double>((bits & kMantissaBits) | std::uint64_t{0x3ff} << 52);
-    const double e =  // the biased exponent through a double's low bits, minus the bias
-        std::bit_cast<double>((std::uint64_t{0x433} << 52) | (bits >> 52)) - (0x1p52 + 1023.0);
-    const double c = t.inv_c[j];
-    const double p_hi = m * c;  // m c = p_hi + p_lo exactly
-    const double p_lo = std::fma(m, c, -p_hi);
-    const double r = p_hi - 1.0;  // exact (Sterbenz), |r| <= 1/33
-    const double r2_hi = r * r;
-    const double r2_lo = std::fma(r, r, -r2_hi);
-    // log1p(r) = r - r^2/2 + r^3 q(r).
-    double q = kLog1pSeries[0];
-#pragma GCC unroll 16
-    for (int term = 1; term < kLog1pTerms; ++term) q = std::fma(q, r, kLog1pSeries[term]);
-    double s1, e1, s2, e2, s3, e3;
-    TwoSum(e * kLn2Hi, t.log_inv_c_hi[j], s1, e1);
-    TwoSum(s1, r, s2, e2);
-    TwoSum(s2, -0.5 * r2_hi, s3, e3);
-    // log(p_hi + p_lo) = log p_hi + p_lo / p_hi up to 2^-106.
-    const double log_lo =
-        e1 + e2 + e3 + e * kLn2Lo + t.log_inv_c_lo[j] - 0.5 * r2_lo + p_lo / p_hi + r2_hi * r * q;
-    // z = y log x = z_hi + z_lo.
-    const double z_hi = yi * s3;
-    const double z_lo = std::fma(yi, s3, -z_hi) + yi * log_lo;
-    // z = k ln2/16 + r', k rounded to nearest. z_hi - k hi is exact: for k != 0, |z_hi| >= 2^-6
-    // is a multiple of 2^-58, k hi of 2^-57, and the difference is below 2^-5.
-    const double k_shifted = z_hi * kInvStep + kRoundShift;
-    const double kd = k_shifted - kRoundShift;
-    const auto k = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(k_shifted) -
-                                             std::bit_cast<std::uint64_t>(kRoundShift));
-    double r_hi, r_lo;
-    TwoSum(std::fma(-kd, kStepHi, z_hi), z_lo - kd * kStepLo, r_hi, r_lo);
-    // exp(r') = 1 + r_hi + r_lo (1 + r_hi) + r_hi^2 w(r_hi).
-    double w = kExpSeries[0];
-#pragma GCC unroll 16
-    for (int term = 1; term < kExpTerms; ++term) w = std::fma(w, r_hi, kExpSeries[term]);
-    const double exp_hi = 1.0 + r_hi;
-    const double exp_lo = (r_hi - (exp_hi - 1.0)) + r_lo * (1.0 + r_hi) + (r_hi * r_hi) * w;
-    // x^y = 2^(k div 16) 2^((k mod 16)/16) exp(r').
-    const std::uint64_t row = static_cast<std::uint64_t>(k) & 15;
-    const double scale_hi = t.exp2_hi[row];
-    const double scale_lo = t.exp2_lo[row];
-    const double product_hi = scale_hi * exp_hi;
-    const double product_lo = std::fma(scale_hi, exp_hi, -product_hi) + scale_hi * exp_lo +
-                              scale_lo * exp_hi + scale_lo * exp_lo;
-    const double nearest = product_hi + product_lo;               // c, in [0.978, 1.96]
-    const double residual = product_lo - (nearest - product_hi);  // D - c, exactly
-    const std::uint64_t nearest_bits = std::bit_cast<std::uint64_t>(nearest);
-    const double ulp =
-        std::bit_cast<double>((nearest_bits & kExponentBits) - (std::uint64_t{52} << 52));
-    const bool in_range = (xi >= 0x1p-8) & (xi <= 0x1p8) & (yi >= 1.0) & (yi <= 8.0);
-    const double window = std::fabs(z_hi) <= 4.0 ? kCertifiedUlpsNear : kCertifiedUlps;
-    const bool decided =
-        ((nearest_bits & kMantissaBits) != 0) & (std::fabs(residual) <= window * ulp);
-    // The scaling by 2^(k div 16) is exact: the result is a normal double in [2^-65, 2^65].
-    const double value =
-        std::bit_cast<double>(nearest_bits + (static_cast<std::uint64_t>(k >> 4) << 52));
-    const bool one = (xi == 1.0) & (yi == yi);  // pow(1, y) is 1 for every y but a NaN (Pow)
-    const double certified = in_range & decided ? value : kUndecided;
-    out[i] = one ? 1.0 : certified;
-  }
+inline Vec Lookup(const double* table, Bits j) {
+  return (Vec)_mm512_permutex2var_pd(_mm512_loadu_pd(table), (__m512i)j,
+                                     _mm512_loadu_pd(table + 8));
 }
 
-[[gnu::target("arch=x86-64-v4"), gnu::flatten]] void KernelAvx512(const double* x, const double* y,
-                                                                  double* out, int n) {
-  Kernel(x, y, out, n);
+#include "env/certified_pow_kernel.inc"
+
+}  // namespace avx512
+#pragma GCC pop_options
+
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
+namespace avx2 {
+
+constexpr int kWidth = 4;
+using Vec [[gnu::vector_size(32)]] = double;
+using Bits [[gnu::vector_size(32)]] = std::uint64_t;
+using Ints [[gnu::vector_size(32)]] = std::int64_t;
+
+inline Vec Fma(Vec a, Vec b, Vec c) {
+  return (Vec)_mm256_fmadd_pd((__m256d)a, (__m256d)b, (__m256d)c);
 }
 
-[[gnu::target("arch=x86-64-v3"), gnu::flatten]] void KernelAvx2(const double* x, const double* y,
-                                                                double* out, int n) {
-  Kernel(x, y, out, n);
+inline Vec Lookup(const double* table, Bits j) {
+  return Vec{table[j[0]], table[j[1]], table[j[2]], table[j[3]]};
 }
+
+#include "env/certified_pow_kernel.inc"
+
+}  // namespace avx2
+#pragma GCC pop_options
 
 PowPath Checked(PowPath path) {
   if (!PowPathAvailable(path)) {
@@ -241,10 +191,10 @@ int CertifiedPowSize(int n) { return (n + kLanes - 1) / kLanes * kLanes; }
 void CertifiedPow(const double* x, const double* y, double* out, int n, PowPath path) {
   switch (Resolve(path)) {
     case PowPath::kAvx512:
-      KernelAvx512(x, y, out, CertifiedPowSize(n));
+      avx512::Kernel(x, y, out, CertifiedPowSize(n));
       return;
     case PowPath::kAvx2:
-      KernelAvx2(x, y, out, CertifiedPowSize(n));
+      avx2::Kernel(x, y, out, CertifiedPowSize(n));
       return;
     case PowPath::kAuto:
     case PowPath::kNone:

@@ -12,8 +12,8 @@ namespace fullcycle::env {
 // The code paths of CertifiedPow (all give the same bits, or NaN where they do not decide).
 enum class PowPath {
   kAuto,    // AutoPowPath()
-  kAvx512,  // the kernel built for x86-64-v4 (8 lanes)
-  kAvx2,    // the same kernel built for x86-64-v3 (AVX2 and FMA, 4 lanes)
+  kAvx512,  // the kernel built for AVX-512 (8 lanes; run on x86-64-v4 CPUs)
+  kAvx2,    // the same kernel built for AVX2 and FMA (4 lanes; x86-64-v3 CPUs)
   kNone,    // no kernel: every element undecided
 };
 
@@ -34,9 +34,9 @@ int CertifiedPowSize(int n);
 
 // out[i] = std::pow(x[i], y[i]), bit for bit, where the kernel decides it (about 92% of the
 // arguments with 2^-8 <= x <= 2^8 and 1 <= y <= 8, 95% of those with |y ln x| <= 4 like IDM's,
-// and x == 1 with y no NaN), NaN where it does not: finish with PowFromCertified. x, y and out hold CertifiedPowSize(n) elements; those past n are
-// read (any value) and out's overwritten. out may not overlap x or y. Throws
-// std::invalid_argument for a path the CPU does not have.
+// and x == 1 with y no NaN), NaN where it does not: finish with PowFromCertified. x, y and out hold
+// CertifiedPowSize(n) elements; those past n are read (any value) and out's overwritten. out may
+// not overlap x or y. Throws std::invalid_argument for a path the CPU does not have.
 void CertifiedPow(const double* x, const double* y, double* out, int n,
                   PowPath path = PowPath::kAuto);
 
