@@ -16,12 +16,14 @@
 // glibc's pow (sysdeps/ieee754/dbl-64/e_pow.c) documents its error as ulperr_exp + |y ln x|
 // relerr_log 2^53 ULP with ulperr_exp <= 0.511 ULP and relerr_log <= 1.5 2^-68 (the bounds
 // without FMA, the larger ones): within 0.513 ULP here, and within 0.5112 ULP where |y ln x|
-// <= 4.01 (where |z_hi| <= 4, z_hi the estimate of y log x below; IDM's powers are there, with
-// |y ln x| <= 4.5 ln 2). Let c be the double nearest D. When c is no power of two (so both its
-// neighbours are one ULP away) and |D - c| <= 0.46 ULP (0.475 ULP where |z_hi| <= 4), x^y is
-// within 0.47 (0.484) ULP of c and every other double is over 0.53 (0.516) ULP from x^y, more
-// than glibc's error: glibc returns c. About 92% of arguments pass (95% where |z_hi| <= 4); the
-// others (and every argument outside the ranges above) are left NaN, for std::pow itself.
+// <= 4.01, which holds where |z_hi| <= 4 (z_hi, the estimate of y log x below, is within 1e-4
+// of it; IDM's powers are there for speed ratios v / v0 above 0.41). Let c be the double
+// nearest D. When c is no power of two (so both its neighbours are one ULP away) and
+// |D - c| <= 0.46 ULP (0.47 ULP where |z_hi| <= 4), x^y is within 0.47 (0.479) ULP of c and
+// every other double is over 0.53 (0.521) ULP from x^y, more than glibc's error (by at least
+// 0.0098 ULP: glibc states its bounds as estimates): glibc returns c. About 92% of arguments
+// pass (94% where |z_hi| <= 4); the others (and every argument outside the ranges above) are
+// left NaN, for std::pow itself.
 //
 // All of it assumes round-to-nearest, the default mode, which nothing in this project changes.
 #include "env/certified_pow.h"
@@ -83,7 +85,10 @@ constexpr double kExpSeries[kExpTerms] = {1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.
 
 // The kernel, once per instruction set: certified_pow_kernel.inc over each set's vectors. The
 // table lookups are where the two differ: AVX-512 holds a 16-entry table in two registers and
-// permutes (vpermt2pd); AVX2 loads the 4 entries one by one.
+// permutes (vpermt2pd); AVX2 loads the 4 entries one by one. Nothing with external linkage may
+// be defined inside these regions (no header first included there either): an inline function
+// emitted there would carry AVX code, and the linker could pick that copy for every caller.
+#define FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")
 namespace avx512 {
@@ -128,6 +133,7 @@ inline Vec Lookup(const double* table, Bits j) {
 
 }  // namespace avx2
 #pragma GCC pop_options
+#undef FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
 
 PowPath Checked(PowPath path) {
   if (!PowPathAvailable(path)) {

@@ -33,7 +33,7 @@ PowPath AutoPowPath();
 int CertifiedPowSize(int n);
 
 // out[i] = std::pow(x[i], y[i]), bit for bit, where the kernel decides it (about 92% of the
-// arguments with 2^-8 <= x <= 2^8 and 1 <= y <= 8, 95% of those with |y ln x| <= 4 like IDM's,
+// arguments with 2^-8 <= x <= 2^8 and 1 <= y <= 8, 94% of those with |y ln x| <= 4 like IDM's,
 // and x == 1 with y no NaN), NaN where it does not: finish with PowFromCertified. x, y and out hold
 // CertifiedPowSize(n) elements; those past n are read (any value) and out's overwritten. out may
 // not overlap x or y. Throws std::invalid_argument for a path the CPU does not have.

@@ -7,6 +7,11 @@
 // Kernel(x, y, out, n) sets out[i] to glibc's pow(x[i], y[i]) or, where the estimate does not
 // decide it, NaN; n is a multiple of kWidth. Every lane runs the same operations (selects, no
 // branches). The error analysis at the top of certified_pow.cc is about these operations.
+// It includes nothing and defines only what has internal linkage (it sits in an anonymous
+// namespace): see the regions in certified_pow.cc.
+#ifndef FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
+#error "certified_pow_kernel.inc belongs inside certified_pow.cc's instruction-set regions"
+#endif
 
 // s + e = a + b exactly (Knuth's two-sum: any magnitudes).
 inline void TwoSum(Vec a, Vec b, Vec& s, Vec& e) {
@@ -15,7 +20,7 @@ inline void TwoSum(Vec a, Vec b, Vec& s, Vec& e) {
   e = (a - (s - b_part)) + (b - b_part);
 }
 
-inline Vec Splat(double value) { return Vec{} + value; }
+inline Vec Splat(double value) { return value - Vec{}; }  // exact, -0 included
 
 inline Vec Abs(Vec v) { return (Vec)((Bits)v & ~(std::uint64_t{1} << 63)); }
 
@@ -26,9 +31,9 @@ void Kernel(const double* x, const double* y, double* out, int n) {
   constexpr double kInvStep = 0x1.71547652b82fep+4;  // 16 / ln 2
   constexpr double kStepHi = 0x1.62e42fefa39efp-5;   // ln 2 / 16 = hi + lo
   constexpr double kStepLo = 0x1.abc9e3b39803fp-60;
-  constexpr double kRoundShift = 0x1.8p52;      // adding it rounds to an integer in the low bits
-  constexpr double kCertifiedUlps = 0.46;       // the window for |D - c|
-  constexpr double kCertifiedUlpsNear = 0.475;  // the window where |z_hi| <= 4
+  constexpr double kRoundShift = 0x1.8p52;     // adding it rounds to an integer in the low bits
+  constexpr double kCertifiedUlps = 0.46;      // the window for |D - c|
+  constexpr double kCertifiedUlpsNear = 0.47;  // the window where |z_hi| <= 4
   for (int i = 0; i < n; i += kWidth) {
     Vec xi;
     Vec yi;

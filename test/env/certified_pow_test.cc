@@ -92,10 +92,10 @@ TEST_CASE("CertifiedPow decides only glibc's pow, on every path", "[pow]") {
     if (path == PowPath::kNone) {
       CHECK(decided == 0);
     } else {
-      // The certificate's 0.475 ULP window for these (|y ln x| <= 3.2) passes 95% of them in
+      // The certificate's 0.47 ULP window for these (|y ln x| <= 3.2) passes 94% of them in
       // theory (its 0.46 ULP window elsewhere 92%).
-      CHECK(realistic_decided > 0.93 * realistic);
-      CHECK(realistic_decided < 0.97 * realistic);
+      CHECK(realistic_decided > 0.925 * realistic);
+      CHECK(realistic_decided < 0.955 * realistic);
     }
   }
 }
