@@ -69,7 +69,6 @@ namespace {
 
 using detail::PowTables;
 
-constexpr int kLanes = 8;  // the widest vector (AVX-512: 8 doubles)
 constexpr double kUndecided = std::numeric_limits<double>::quiet_NaN();
 constexpr std::uint64_t kMantissaBits = (std::uint64_t{1} << 52) - 1;
 constexpr std::uint64_t kExponentBits = std::uint64_t{0x7ff} << 52;
@@ -134,6 +133,10 @@ inline Vec Lookup(const double* table, Bits j) {
 }  // namespace avx2
 #pragma GCC pop_options
 #undef FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
+
+// CertifiedPowSize rounds to whole vectors of the widest path, which every path's width divides.
+constexpr int kLanes = avx512::kWidth;
+static_assert(kLanes % avx2::kWidth == 0);
 
 PowPath Checked(PowPath path) {
   if (!PowPathAvailable(path)) {
