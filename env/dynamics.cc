@@ -15,6 +15,26 @@ constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bic
 // Whether x lies where ClosestLane's longitudinal terms max(x - L, 0) and max(-x, 0) are both +0.
 bool WithinLaneSpan(double x) { return 0.0 <= x && x <= kLaneLength; }
 
+// KinematicStep's general step below for an aligned vehicle (heading and steering signed zeros,
+// most vehicles), no impact pending and a finite speed, with its libm values written out: tan,
+// atan and sin return the zero, cos 1, and 0.5 * +-0 is +-0. Every operation on the vehicle's
+// fields is the general step's, in its order. The products with zeros are zeros, so y and the
+// heading compare equal to before (cos_h and sin_h stay), and the lane can only change where the
+// general step would search for it.
+void AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
+  const double x_before = vehicle.x;
+  const double beta = 0.5 * vehicle.steering;
+  const double course = vehicle.heading + beta;
+  vehicle.x += (vehicle.speed * 1.0) * dt;
+  vehicle.y += (vehicle.speed * course) * dt;
+  vehicle.heading += ((vehicle.speed * beta) / kHalfLength) * dt;
+  vehicle.speed += vehicle.acceleration * dt;
+  if (lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x)) return;
+  const double lateral = Road::Lateral(vehicle.y, vehicle.lane);
+  const bool near_centre = lateral > -1.0 && lateral < 1.0 && WithinLaneSpan(vehicle.x);
+  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+}
+
 }  // namespace
 
 int Road::ClosestLane(double x, double y, double heading) const {
@@ -105,6 +125,11 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
     vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinSpeed - vehicle.speed));
   }
 
+  if (vehicle.steering == 0.0 && vehicle.heading == 0.0 && !vehicle.has_impact &&
+      std::isfinite(vehicle.speed)) {
+    AlignedStep(vehicle, dt, road, lane_is_current);
+    return;
+  }
   const double x_before = vehicle.x;
   const double y_before = vehicle.y;
   const double beta = Atan(0.5 * Tan(vehicle.steering));

@@ -8,3 +8,5 @@ fullcycle_exact_math(math_util_test)
 # libquadmath (GCC's own) for the quad-precision check of the kernel's tables.
 fullcycle_add_test(certified_pow_test certified_pow_test.cc LIBS fullcycle_env quadmath)
 fullcycle_exact_math(certified_pow_test)
+fullcycle_add_test(dynamics_test dynamics_test.cc LIBS fullcycle_env)
+fullcycle_exact_math(dynamics_test)

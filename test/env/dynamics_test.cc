@@ -1,0 +1,119 @@
+// KinematicStep against highway-env's Vehicle.step written out with glibc's calls and none of the
+// simulator's shortcuts (tiny angles, the aligned step, cached cos/sin of the heading).
+#include "env/dynamics.h"
+
+#include <bit>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
+#include <iterator>
+
+#include "env/numpy_rng.h"
+#include "env/road.h"
+#include "test/env/test_vehicles.h"
+
+namespace fullcycle::env {
+namespace {
+
+// Vehicle.step(dt) (clip_actions included), cos_h and sin_h recomputed where the heading changed.
+Vehicle ReferenceStep(Vehicle v, double dt, const Road& road) {
+  if (v.kind == VehicleKind::kStatic) return v;
+  if (v.crashed) {
+    v.steering = 0.0;
+    v.acceleration = -1.0 * v.speed;
+  }
+  if (v.speed > kMaxSpeed) {
+    const double bound = 1.0 * (kMaxSpeed - v.speed);  // Python's min: the first wins ties
+    v.acceleration = bound < v.acceleration ? bound : v.acceleration;
+  } else if (v.speed < kMinSpeed) {
+    const double bound = 1.0 * (kMinSpeed - v.speed);
+    v.acceleration = bound > v.acceleration ? bound : v.acceleration;
+  }
+  const double beta = std::atan(0.5 * std::tan(v.steering));
+  v.x += (v.speed * std::cos(v.heading + beta)) * dt;
+  v.y += (v.speed * std::sin(v.heading + beta)) * dt;
+  if (v.has_impact) {
+    v.x += v.impact_x;
+    v.y += v.impact_y;
+    v.crashed = true;
+    v.has_impact = false;
+  }
+  const double heading_before = v.heading;
+  v.heading += ((v.speed * std::sin(beta)) / (kVehicleLength / 2)) * dt;
+  if (v.heading != heading_before) {
+    v.cos_h = std::cos(v.heading);
+    v.sin_h = std::sin(v.heading);
+  }
+  v.speed += v.acceleration * dt;
+  v.lane = road.ClosestLane(v.x, v.y, v.heading);
+  return v;
+}
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
+
+TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros included",
+          "[env][dynamics]") {
+  NumpyRng rng(37);
+  int aligned = 0;
+  for (int k = 0; k < 200000; ++k) {
+    Road road;
+    road.lanes_count = 1 + static_cast<int>(rng.Integers(5));
+    auto pick = [&](const auto& values) { return values[rng.Integers(std::size(values))]; };
+    // Signed zeros and angles around the tiny-angle thresholds as often as ordinary ones.
+    const double angles[] = {0.0,
+                             -0.0,
+                             1e-12,
+                             -3e-9,
+                             0x1p-27,
+                             -0x1p-27,
+                             0x1.fp-28,
+                             1e-4,
+                             -0.02,
+                             0.3,
+                             rng.Uniform(-0.6, 0.6)};
+    const double offsets[] = {0.0, -0.0, 1e-13, -0.7, rng.Uniform(-3.0, 3.0)};
+    const double speeds[] = {
+        0.0, -0.0, 45.0, -45.0, rng.Uniform(0.0, 35.0), rng.Uniform(-5.0, 35.0)};
+    const int lane = static_cast<int>(rng.Integers(road.lanes_count));
+    const double x = rng.Integers(10) == 0 ? rng.Uniform(-10.0, 10010.0) : rng.Uniform(0.0, 500.0);
+    // y = -0 (on lane 0's centre) shows the sign of the zero y moves by.
+    const double y =
+        lane == 0 && rng.Integers(4) == 0 ? -0.0 : Road::LaneCenter(lane) + pick(offsets);
+    Vehicle v = testing::VehicleAt(x, y, pick(angles), pick(speeds));
+    v.steering = pick(angles);
+    v.acceleration = rng.Uniform(-6.0, 6.0);
+    v.kind = rng.Integers(10) == 0 ? VehicleKind::kStatic : VehicleKind::kIdm;
+    v.crashed = rng.Integers(8) == 0;
+    if (rng.Integers(8) == 0) {
+      v.has_impact = true;
+      v.impact_x = rng.Uniform(-0.5, 0.5);
+      v.impact_y = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.5, 0.5);
+    }
+    const bool lane_is_current = rng.Integers(2) == 0;
+    v.lane = lane_is_current ? road.ClosestLane(v.x, v.y, v.heading)
+                             : static_cast<int>(rng.Integers(road.lanes_count));
+    const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0 / 15;
+    if (v.heading == 0.0 && (v.steering == 0.0 || v.crashed) && !v.has_impact) ++aligned;
+
+    const Vehicle expected = ReferenceStep(v, dt, road);
+    KinematicStep(v, dt, road, lane_is_current);
+    INFO("case " << k);
+    REQUIRE(SameBits(v.x, expected.x));
+    REQUIRE(SameBits(v.y, expected.y));
+    REQUIRE(SameBits(v.heading, expected.heading));
+    REQUIRE(SameBits(v.cos_h, expected.cos_h));
+    REQUIRE(SameBits(v.sin_h, expected.sin_h));
+    REQUIRE(SameBits(v.speed, expected.speed));
+    REQUIRE(SameBits(v.steering, expected.steering));
+    REQUIRE(SameBits(v.acceleration, expected.acceleration));
+    REQUIRE(v.crashed == expected.crashed);
+    REQUIRE(v.has_impact == expected.has_impact);
+    REQUIRE(v.lane == expected.lane);
+  }
+  CHECK(aligned > 5000);  // the aligned step is exercised
+}
+
+}  // namespace
+}  // namespace fullcycle::env
