@@ -84,16 +84,16 @@ bool Mobil(const std::vector<Vehicle>& vehicles, int self, int lane, double free
            double self_a, const Road& road, const LaneIndex& lanes) {
   const Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   const Neighbours target = lanes.Find(vehicles, self, lane);
+  // highway-env tests the safety first, then the gain; both are pure and the change needs both,
+  // so the gain (the cheaper test, and the one that fails most often) goes first here.
+  const double self_pred_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front));
+  if (self_pred_a - self_a < kLaneChangeMinAccGain) return false;
   // Safety: the new follower must not brake harder than allowed. (The politeness terms are
   // multiplied by POLITENESS = 0 and do not change the decision.)
   const Vehicle* new_following = At(vehicles, target.rear);
-  if (new_following != nullptr &&
-      IdmAccelerationBelow(*new_following, me, me.delta, road.speed_limit,
-                           -kLaneChangeMaxBrakingImposed)) {
-    return false;
-  }
-  const double self_pred_a = IdmAccelerationFrom(free_acceleration, me, At(vehicles, target.front));
-  return !(self_pred_a - self_a < kLaneChangeMinAccGain);
+  return new_following == nullptr ||
+         !IdmAccelerationBelow(*new_following, me, me.delta, road.speed_limit,
+                               -kLaneChangeMaxBrakingImposed);
 }
 
 // IDMVehicle.change_lane_policy: abort a change that cuts in before a vehicle targeting the
