@@ -133,9 +133,9 @@ bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
          std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
-// The rest of handle_collisions for a pair that passed the broad phase: impacts and crashes.
-void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
-  if (AlignedAndApart(a, b, dt)) return;  // the polygon test would change nothing
+// The rest of handle_collisions for a pair that passed the broad phase: the polygon test, then
+// impacts and crashes.
+void Respond(Vehicle& a, Vehicle& b, double dt) {
   const Point disp_a = {a.vx() * dt, a.vy() * dt};
   const Point disp_b = {b.vx() * dt, b.vy() * dt};
   const SatResult sat =
@@ -150,10 +150,15 @@ void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
   if (sat.intersecting) a.crashed = b.crashed = true;
 }
 
+// Respond, skipped where it would change nothing.
+void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
+  if (!AlignedAndApart(a, b, dt)) Respond(a, b, dt);
+}
+
 }  // namespace
 
 void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
-  if (BroadPhase(a, b, dt)) NarrowPhase(a, b, dt);
+  if (BroadPhase(a, b, dt)) Respond(a, b, dt);
 }
 
 void HandleCollisions(std::vector<Vehicle>& vehicles, const XOrder& x_order, double dt,

@@ -10,7 +10,9 @@
 
 namespace fullcycle::env {
 
-// RoadObject.handle_collisions(a, b, dt) for a earlier than b in road order.
+// RoadObject.handle_collisions(a, b, dt) for a earlier than b in road order, as highway-env writes
+// it: the polygon test for every pair the broad phase passes (the reference HandleCollisions is
+// tested against).
 void HandleCollision(Vehicle& a, Vehicle& b, double dt);
 
 // Reusable buffers of the collision pass (no allocation per frame once warm).
