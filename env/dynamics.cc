@@ -15,6 +15,17 @@ constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bic
 // Whether x lies where ClosestLane's longitudinal terms max(x - L, 0) and max(-x, 0) are both +0.
 bool WithinLaneSpan(double x) { return 0.0 <= x && x <= kLaneLength; }
 
+// The closest lane after a step, where it may have changed. Within 1 m of its lane's centre
+// (e.g. settling after a lane change) and within the lanes' span, the lane's |r| is below 1 and
+// every other lane's above 3, and the rest of distance_with_heading (the angle term, at most pi
+// for a finite heading) is the same for every lane: the lane is still the closest.
+void UpdateLane(Vehicle& vehicle, const Road& road) {
+  const double lateral = Road::Lateral(vehicle.y, vehicle.lane);
+  const bool near_centre = lateral > -1.0 && lateral < 1.0 && std::isfinite(vehicle.heading) &&
+                           WithinLaneSpan(vehicle.x);
+  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+}
+
 // KinematicStep's general step below for an aligned vehicle (heading and steering signed zeros,
 // most vehicles), no impact pending and a finite speed, with its libm values written out: tan,
 // atan and sin return the zero, cos 1, and 0.5 * +-0 is +-0. Every operation on the vehicle's
@@ -29,10 +40,9 @@ void AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_cur
   vehicle.y += (vehicle.speed * course) * dt;
   vehicle.heading += ((vehicle.speed * beta) / kHalfLength) * dt;
   vehicle.speed += vehicle.acceleration * dt;
-  if (lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x)) return;
-  const double lateral = Road::Lateral(vehicle.y, vehicle.lane);
-  const bool near_centre = lateral > -1.0 && lateral < 1.0 && WithinLaneSpan(vehicle.x);
-  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+  if (!(lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x))) {
+    UpdateLane(vehicle, road);
+  }
 }
 
 }  // namespace
@@ -153,16 +163,7 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
   // distance is the same as before the step, so is their argmin.
   const bool same_distances = vehicle.y == y_before && vehicle.heading == heading_before &&
                               WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
-  if (!(lane_is_current && same_distances)) {
-    // Within 1 m of its lane's centre (e.g. settling after a lane change) and within the lanes'
-    // span, the lane's |r| is below 1 and every other lane's above 3, and the rest of
-    // distance_with_heading (the angle term, at most pi for a finite heading) is the same for
-    // every lane: the lane is still the closest.
-    const double lateral = Road::Lateral(vehicle.y, vehicle.lane);
-    const bool near_centre = lateral > -1.0 && lateral < 1.0 && std::isfinite(vehicle.heading) &&
-                             WithinLaneSpan(vehicle.x);
-    if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
-  }
+  if (!(lane_is_current && same_distances)) UpdateLane(vehicle, road);
 }
 
 }  // namespace fullcycle::env
