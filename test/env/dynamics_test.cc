@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <iterator>
+#include <limits>
 
 #include "env/numpy_rng.h"
 #include "env/road.h"
@@ -53,6 +54,20 @@ bool SameBits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
+void RequireSameState(const Vehicle& v, const Vehicle& expected) {
+  REQUIRE(SameBits(v.x, expected.x));
+  REQUIRE(SameBits(v.y, expected.y));
+  REQUIRE(SameBits(v.heading, expected.heading));
+  REQUIRE(SameBits(v.cos_h, expected.cos_h));
+  REQUIRE(SameBits(v.sin_h, expected.sin_h));
+  REQUIRE(SameBits(v.speed, expected.speed));
+  REQUIRE(SameBits(v.steering, expected.steering));
+  REQUIRE(SameBits(v.acceleration, expected.acceleration));
+  REQUIRE(v.crashed == expected.crashed);
+  REQUIRE(v.has_impact == expected.has_impact);
+  REQUIRE(v.lane == expected.lane);
+}
+
 TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros included",
           "[env][dynamics]") {
   NumpyRng rng(37);
@@ -73,14 +88,35 @@ TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros
                              -0.02,
                              0.3,
                              rng.Uniform(-0.6, 0.6)};
-    const double offsets[] = {0.0, -0.0, 1e-13, -0.7, rng.Uniform(-3.0, 3.0)};
-    const double speeds[] = {
-        0.0, -0.0, 45.0, -45.0, rng.Uniform(0.0, 35.0), rng.Uniform(-5.0, 35.0)};
+    // Offsets on the lane centre and at the 1 m of the near-centre shortcut.
+    const double offsets[] = {0.0, -0.0, 1e-13, -0.7, 1.0, -1.0, rng.Uniform(-3.0, 3.0)};
+    // Non-finite speeds take the general step.
+    const double speeds[] = {0.0,
+                             -0.0,
+                             45.0,
+                             -45.0,
+                             1000.0,  // far enough in one step to enter the lanes' span
+                             std::numeric_limits<double>::infinity(),
+                             std::nan(""),
+                             rng.Uniform(0.0, 35.0),
+                             rng.Uniform(-5.0, 35.0)};
+    // x's near both ends of the lanes, where a step leaves or enters their span.
+    // (Far before the start, the lanes' distances round to ties that a step into the span
+    // resolves.)
+    const double ends[] = {-100.0,     -0.5, -0.0, 0.0, kLaneLength - 2.0, kLaneLength - 0.5,
+                           kLaneLength};
     const int lane = static_cast<int>(rng.Integers(road.lanes_count));
-    const double x = rng.Integers(10) == 0 ? rng.Uniform(-10.0, 10010.0) : rng.Uniform(0.0, 500.0);
-    // y = -0 (on lane 0's centre) shows the sign of the zero y moves by.
-    const double y =
-        lane == 0 && rng.Integers(4) == 0 ? -0.0 : Road::LaneCenter(lane) + pick(offsets);
+    const int x_kind = static_cast<int>(rng.Integers(10));
+    const double x = x_kind == 0   ? rng.Uniform(-10.0, 10010.0)
+                     : x_kind == 1 ? pick(ends)
+                                   : rng.Uniform(0.0, 500.0);
+    // y = -0 (on lane 0's centre) shows the sign of the zero y moves by; one double off the
+    // midpoint between two lanes, only one of them is the closest.
+    const int y_kind = static_cast<int>(rng.Integers(8));
+    const double midpoint = Road::LaneCenter(lane) + 2.0;
+    const double y = lane == 0 && y_kind == 0 ? -0.0
+                     : y_kind == 1 ? std::nextafter(midpoint, rng.Integers(2) ? 1e9 : -1e9)
+                                   : Road::LaneCenter(lane) + pick(offsets);
     Vehicle v = testing::VehicleAt(x, y, pick(angles), pick(speeds));
     v.steering = pick(angles);
     v.acceleration = rng.Uniform(-6.0, 6.0);
@@ -94,25 +130,43 @@ TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros
     const bool lane_is_current = rng.Integers(2) == 0;
     v.lane = lane_is_current ? road.ClosestLane(v.x, v.y, v.heading)
                              : static_cast<int>(rng.Integers(road.lanes_count));
-    const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0 / 15;
+    const double dts[] = {0.1, 1.0 / 15, 1.0, 1.0 / 30};
+    const double dt = pick(dts);
     if (v.heading == 0.0 && (v.steering == 0.0 || v.crashed) && !v.has_impact) ++aligned;
 
     const Vehicle expected = ReferenceStep(v, dt, road);
     KinematicStep(v, dt, road, lane_is_current);
     INFO("case " << k);
-    REQUIRE(SameBits(v.x, expected.x));
-    REQUIRE(SameBits(v.y, expected.y));
-    REQUIRE(SameBits(v.heading, expected.heading));
-    REQUIRE(SameBits(v.cos_h, expected.cos_h));
-    REQUIRE(SameBits(v.sin_h, expected.sin_h));
-    REQUIRE(SameBits(v.speed, expected.speed));
-    REQUIRE(SameBits(v.steering, expected.steering));
-    REQUIRE(SameBits(v.acceleration, expected.acceleration));
-    REQUIRE(v.crashed == expected.crashed);
-    REQUIRE(v.has_impact == expected.has_impact);
-    REQUIRE(v.lane == expected.lane);
+    RequireSameState(v, expected);
   }
   CHECK(aligned > 5000);  // the aligned step is exercised
+}
+
+TEST_CASE("an aligned step into the lanes' span from far outside it updates the lane",
+          "[env][dynamics]") {
+  // 100 m before the start (or beyond the end) the lanes' distances are |r| + 100, which rounds
+  // the two lanes around a midpoint to a tie (the lower lane wins); inside the span the one
+  // truly closer wins.
+  int changed = 0;
+  for (const int lanes_count : {2, 3, 5}) {
+    Road road;
+    road.lanes_count = lanes_count;
+    for (int lane = 0; lane + 1 < lanes_count; ++lane) {
+      const double midpoint = Road::LaneCenter(lane) + 2.0;
+      for (const double y : {std::nextafter(midpoint, 1e9), std::nextafter(midpoint, -1e9)}) {
+        for (const bool forward : {true, false}) {
+          Vehicle v = testing::VehicleAt(forward ? -100.0 : kLaneLength + 100.0, y, 0.0,
+                                         forward ? 1000.0 : -1000.0);
+          v.lane = road.ClosestLane(v.x, v.y, v.heading);
+          const Vehicle expected = ReferenceStep(v, 0.1, road);
+          if (expected.lane != v.lane) ++changed;
+          KinematicStep(v, 0.1, road, true);
+          RequireSameState(v, expected);
+        }
+      }
+    }
+  }
+  CHECK(changed > 0);
 }
 
 }  // namespace
