@@ -132,7 +132,10 @@ TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros
                              : static_cast<int>(rng.Integers(road.lanes_count));
     const double dts[] = {0.1, 1.0 / 15, 1.0, 1.0 / 30};
     const double dt = pick(dts);
-    if (v.heading == 0.0 && (v.steering == 0.0 || v.crashed) && !v.has_impact) ++aligned;
+    if (v.kind != VehicleKind::kStatic && v.heading == 0.0 && (v.steering == 0.0 || v.crashed) &&
+        !v.has_impact && std::isfinite(v.speed)) {
+      ++aligned;  // takes the aligned step
+    }
 
     const Vehicle expected = ReferenceStep(v, dt, road);
     KinematicStep(v, dt, road, lane_is_current);
