@@ -111,14 +111,33 @@ inline double Asin(double x) {
   return std::fabs(x) < kTinyAsin ? x : CallLibm(LibmFunction::kAsin, x);
 }
 
+namespace detail {
+
+// Whether the exact square of x lies within 0.48 ULP of p = x * x, for p in [2^-40, 2^40] and no
+// power of two (where the ULP changes), from integer arithmetic alone. x's 53-bit significand m
+// squared is an integer of 106 bits (m >= 2^52.5) or 105, and p keeps its top 53 bits, rounded
+// (without carrying into the next binade: p is no power of two). The 53 or 52 dropped bits are
+// the low bits of m * m (wrapping), and as a fraction f of p's ULP they put the exact square
+// f ULP above the double below it and 1 - f below the one above, one of which is p.
+inline bool SquareNearRounding(double x) {
+  constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
+  const std::uint64_t m = (std::bit_cast<std::uint64_t>(x) & kMantissa) | (kMantissa + 1);
+  constexpr std::uint64_t kWide = 0x16a09e667f3bcd;  // ceil(2^52.5): m * m >= 2^105 from here
+  const std::uint64_t fraction = (m * m) << (m >= kWide ? 11 : 12);  // f 2^64
+  constexpr std::uint64_t kBelow = 0x7ae147ae147ae000;  // <= 0.48 2^64
+  constexpr std::uint64_t kAbove = 0x851eb851eb852000;  // >= 0.52 2^64
+  return fraction <= kBelow || fraction >= kAbove;
+}
+
+}  // namespace detail
+
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
 // square. glibc's pow is within ulperr_exp + |y ln x| relerr_log 2^53 ULP of the exact value
 // (its e_pow.c error analysis: ulperr_exp <= 0.511, relerr_log <= 1.5 2^-68, without FMA), so
 // for 2^-20 <= |x| <= 2^20 (|2 ln x| <= 27.8) within 0.5123 ULP. Where the exact square lies
 // within 0.48 ULP of x * x (and x * x is no power of two, where the ULP changes), every other
 // double is over 0.52 ULP away and pow cannot return anything but x * x. Elsewhere (about one
-// square in 25) pow itself is called. The exact rounding error comes from Dekker's product, so
-// no FMA instruction is needed.
+// square in 25) pow itself is called. No FMA instruction is needed to tell (SquareNearRounding).
 inline double Pow2(double x) {
   const double p = x * x;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
@@ -129,13 +148,7 @@ inline double Pow2(double x) {
   if (exponent < kBias - 40 || exponent > kBias + 40 || (bits & kMantissa) == 0) {
     return CallLibm(LibmFunction::kPow, x, 2.0);
   }
-  constexpr double kSplit = 134217729.0;  // 2^27 + 1
-  const double c = kSplit * x;
-  const double hi = c - (c - x);
-  const double lo = x - hi;
-  const double error = ((hi * hi - p) + 2.0 * hi * lo) + lo * lo;  // x^2 - p, exactly
-  const double ulp = std::bit_cast<double>(static_cast<std::uint64_t>(exponent - 52) << 52);
-  if (std::fabs(error) <= 0.48 * ulp) return p;
+  if (detail::SquareNearRounding(x)) return p;
   return CallLibm(LibmFunction::kPow, x, 2.0);
 }
 

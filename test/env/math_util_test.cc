@@ -29,6 +29,50 @@ TEST_CASE("Pow2 equals glibc pow(x, 2.0) bit for bit", "[math]") {
   CHECK(Pow2(1e200) == std::pow(1e200, 2.0));
 }
 
+TEST_CASE("Pow2's integer test of the square's rounding error equals the exact error's", "[math]") {
+  // Reference: x^2 - p exactly from Dekker's product, against 0.48 of p's ULP.
+  auto near_rounding = [](double x, double p) {
+    constexpr double kSplit = 134217729.0;  // 2^27 + 1
+    const double c = kSplit * x;
+    const double hi = c - (c - x);
+    const double lo = x - hi;
+    const double error = ((hi * hi - p) + 2.0 * hi * lo) + lo * lo;
+    const int exponent = std::ilogb(p);
+    return std::fabs(error) <= std::ldexp(0.48, exponent - 52);
+  };
+  NumpyRng rng(7);
+  int mismatches = 0;
+  int near = 0;
+  int wide = 0;
+  int checked = 0;
+  for (int i = 0; i < 4000000; ++i) {
+    const double magnitude = std::ldexp(1.0, static_cast<int>(rng.Integers(40)) - 20);
+    double x = (rng.NextDouble() * 2 - 1) * magnitude;
+    // Every 8th x sits a few ULPs from a square root of a power of two, where m * m is just
+    // below or above 2^105 and the number of dropped bits changes.
+    if (i % 8 == 0) {
+      x = std::sqrt(std::ldexp(1.0, static_cast<int>(rng.Integers(80)) - 40));
+      for (int k = static_cast<int>(rng.Integers(7)) - 3; k != 0; k += k > 0 ? -1 : 1) {
+        x = std::nextafter(x, k > 0 ? 2 * x : 0.0);
+      }
+    }
+    const double p = x * x;
+    const int exponent = std::ilogb(p);
+    if (exponent < -40 || exponent > 40 || std::ldexp(1.0, exponent) == p) continue;
+    ++checked;
+    const bool reference = near_rounding(x, p);
+    if (detail::SquareNearRounding(x) != reference) ++mismatches;
+    near += reference;
+    wide += std::ilogb(p) == 2 * std::ilogb(x) + 1;
+  }
+  CHECK(mismatches == 0);
+  // Both outcomes and both widths of the significand's square occur.
+  CHECK(near > checked / 2);
+  CHECK(near < checked);
+  CHECK(wide > checked / 4);
+  CHECK(wide < checked * 3 / 4);
+}
+
 TEST_CASE("wrap_to_pi uses a floor modulo", "[math]") {
   CHECK(WrapToPi(0.0) == 0.0);
   CHECK(WrapToPi(-0.5) == -0.5);
