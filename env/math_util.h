@@ -124,8 +124,8 @@ inline bool SquareNearRounding(double x) {
   const std::uint64_t m = (std::bit_cast<std::uint64_t>(x) & kMantissa) | (kMantissa + 1);
   constexpr std::uint64_t kWide = 0x16a09e667f3bcd;  // ceil(2^52.5): m * m >= 2^105 from here
   const std::uint64_t fraction = (m * m) << (m >= kWide ? 11 : 12);  // f 2^64
-  constexpr std::uint64_t kBelow = 0x7ae147ae147ae000;  // <= 0.48 2^64
-  constexpr std::uint64_t kAbove = 0x851eb851eb852000;  // >= 0.52 2^64
+  constexpr std::uint64_t kBelow = 0x7ae147ae147ae000;               // <= 0.48 2^64
+  constexpr std::uint64_t kAbove = 0x851eb851eb852000;               // >= 0.52 2^64
   return fraction <= kBelow || fraction >= kAbove;
 }
 
