@@ -144,8 +144,11 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
   const double y_before = vehicle.y;
   const double beta = Atan(0.5 * Tan(vehicle.steering));
   const double course = vehicle.heading + beta;
-  vehicle.x += (vehicle.speed * Cos(course)) * dt;
-  vehicle.y += (vehicle.speed * Sin(course)) * dt;
+  double sin_course = 0.0;
+  double cos_course = 0.0;
+  SinCos(course, sin_course, cos_course);
+  vehicle.x += (vehicle.speed * cos_course) * dt;
+  vehicle.y += (vehicle.speed * sin_course) * dt;
   if (vehicle.has_impact) {
     vehicle.x += vehicle.impact_x;
     vehicle.y += vehicle.impact_y;
@@ -155,8 +158,7 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
   const double heading_before = vehicle.heading;
   vehicle.heading += ((vehicle.speed * Sin(beta)) / kHalfLength) * dt;
   if (vehicle.heading != heading_before) {
-    vehicle.cos_h = Cos(vehicle.heading);
-    vehicle.sin_h = Sin(vehicle.heading);
+    SinCos(vehicle.heading, vehicle.sin_h, vehicle.cos_h);
   }
   vehicle.speed += vehicle.acceleration * dt;
   // With y and the heading unchanged and x within the lane span before and after, every lane

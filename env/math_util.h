@@ -58,7 +58,7 @@ inline double WrapToPi(double x) {
 // while the error is below |x| 2^-54: asin x differs from x by under |x|^3 / 6 < |x| 2^-52 / 6
 // for |x| < 2^-26, sin x, tan x and atan x by under |x|^3 / 3 < |x| 2^-54 / 3 for |x| < 2^-27.
 // And 1 - cos x < x^2 / 2 < 2^-55 is below half the gap under 1 (2^-54). (sin and cos share a
-// bound so that the compiler can fuse a Sin and Cos of one angle into one sincos call.)
+// bound, which SinCos tests once.)
 inline constexpr double kTinyAsin = 0x1p-26;
 inline constexpr double kTinyAngle = 0x1p-27;
 
@@ -93,22 +93,108 @@ inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
   return x;
 }
 
+// Small arguments, 2^-27 (asin: 2^-26) <= |x| < 2^-10. There glibc evaluates sin, tan, atan and
+// asin as x + t and cos as 1 + t, t from a fixed polynomial in double precision (sin: its Taylor
+// terms to x^11 for |x| < 0.126; tan for |x| <= 0.0608, atan for |x| < 1/16, asin for |x| < 1/8;
+// cos: 1 - x^2 (1/2 - ...) from its table's entry for 0, which serves |x| < 2^-8), and rounds the
+// sum once (glibc 2.36 source). Such a t is within a few units in its last place of the exact
+// sin x - x (etc.), about 2^-50 |t|; here t comes from the Taylor series to x^7 (cos: x^6),
+// truncated below 2^-60 |t| and rounded within 2^-50 |t|. Where the exact sum lies farther than
+// 2^-40 |t| from every midpoint between doubles, glibc's rounded sum and ours are the same double;
+// elsewhere (about 2 in 10,000 calls over this range) glibc is called. (glibc's documented maximum
+// errors, 0.501 to 0.513 ULP, do not give this bound by themselves: it is the structure of its
+// evaluation.) math_util_test compares 4.5 million of them with glibc.
+inline constexpr double kSmallAngle = 0x1p-10;
+
+// base + t rounded, into `sum`; whether it is the double glibc's base + t rounds to (above).
+// |t| < |base| 2^-19.
+[[gnu::always_inline]] inline bool CertainSum(double base, double t, double& sum) {
+  sum = base + t;
+  const double error = t - (sum - base);  // base + t - sum, exactly (Fast2Sum)
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(sum);
+  constexpr std::uint64_t kExponent = 0x7ff0000000000000;
+  constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
+  // Half an ULP of sum (|sum| >= 2^-28); at a power of two the ULP below is half as wide.
+  const double half_ulp = std::bit_cast<double>((bits & kExponent) - (std::uint64_t{53} << 52));
+  const double margin = std::fabs(t) * 0x1p-40;
+  return std::fabs(error) < half_ulp - margin && (bits & kMantissa) != 0;
+}
+
+// x + x^3 (c3 + x^2 (c5 + x^2 c7)), rounded, and whether CertainSum certifies it.
+[[gnu::always_inline]] inline bool OddSeries(double x, double c3, double c5, double c7,
+                                             double& value) {
+  const double x2 = x * x;
+  return CertainSum(x, (x * x2) * (c3 + x2 * (c5 + x2 * c7)), value);
+}
+
+// 1 - x^2 / 2 + x^4 / 24 - x^6 / 720, rounded, and whether CertainSum certifies it.
+[[gnu::always_inline]] inline bool CosSeries(double x, double& value) {
+  const double x2 = x * x;
+  return CertainSum(1.0, x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720))), value);
+}
+
 // libm functions with their exact value for tiny arguments (signed zero included) returned
-// without the call. Headings decay towards zero after lane changes, so these are common.
+// without the call, and small ones computed where that is certain to give glibc's result.
+// Headings decay towards zero after lane changes, so both are common.
 inline double Sin(double x) {
-  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kSin, x);
+  const double magnitude = std::fabs(x);
+  if (magnitude < kTinyAngle) return x;
+  double value;
+  if (magnitude < kSmallAngle && OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, value)) {
+    return value;
+  }
+  return CallLibm(LibmFunction::kSin, x);
 }
 inline double Cos(double x) {
-  return std::fabs(x) < kTinyAngle ? 1.0 : CallLibm(LibmFunction::kCos, x);
+  const double magnitude = std::fabs(x);
+  if (magnitude < kTinyAngle) return 1.0;
+  double value;
+  if (magnitude < kSmallAngle && CosSeries(x, value)) return value;
+  return CallLibm(LibmFunction::kCos, x);
 }
 inline double Tan(double x) {
-  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kTan, x);
+  const double magnitude = std::fabs(x);
+  if (magnitude < kTinyAngle) return x;
+  double value;
+  if (magnitude < kSmallAngle && OddSeries(x, 1.0 / 3, 2.0 / 15, 17.0 / 315, value)) {
+    return value;
+  }
+  return CallLibm(LibmFunction::kTan, x);
 }
 inline double Atan(double x) {
-  return std::fabs(x) < kTinyAngle ? x : CallLibm(LibmFunction::kAtan, x);
+  const double magnitude = std::fabs(x);
+  if (magnitude < kTinyAngle) return x;
+  double value;
+  if (magnitude < kSmallAngle && OddSeries(x, -1.0 / 3, 1.0 / 5, -1.0 / 7, value)) return value;
+  return CallLibm(LibmFunction::kAtan, x);
 }
 inline double Asin(double x) {
-  return std::fabs(x) < kTinyAsin ? x : CallLibm(LibmFunction::kAsin, x);
+  const double magnitude = std::fabs(x);
+  if (magnitude < kTinyAsin) return x;
+  double value;
+  if (magnitude < kSmallAngle && OddSeries(x, 1.0 / 6, 3.0 / 40, 5.0 / 112, value)) return value;
+  return CallLibm(LibmFunction::kAsin, x);
+}
+
+// Sin(x) and Cos(x), with one glibc sincos call where either needs glibc (its sine and cosine
+// are those of sin and cos: the same code).
+inline void SinCos(double x, double& sin_x, double& cos_x) {
+  const double magnitude = std::fabs(x);
+  if (magnitude < kTinyAngle) {
+    sin_x = x;
+    cos_x = 1.0;
+    return;
+  }
+  if (magnitude < kSmallAngle) {
+    const bool sin_certain = OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, sin_x);
+    const bool cos_certain = CosSeries(x, cos_x);
+    if (sin_certain && cos_certain) return;
+  }
+  if constexpr (kTraceLibm) {
+    TraceLibm(LibmFunction::kSin, x, 0.0);
+    TraceLibm(LibmFunction::kCos, x, 0.0);
+  }
+  ::sincos(x, &sin_x, &cos_x);
 }
 
 namespace detail {

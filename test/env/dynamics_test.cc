@@ -77,17 +77,14 @@ TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros
     road.lanes_count = 1 + static_cast<int>(rng.Integers(5));
     auto pick = [&](const auto& values) { return values[rng.Integers(std::size(values))]; };
     // Signed zeros and angles around the tiny-angle thresholds as often as ordinary ones.
-    const double angles[] = {0.0,
-                             -0.0,
-                             1e-12,
-                             -3e-9,
-                             0x1p-27,
-                             -0x1p-27,
+    const double angles[] = {0.0,          -0.0,
+                             1e-12,        -3e-9,
+                             0x1p-27,      -0x1p-27,
                              0x1.fp-28,
-                             1e-4,
-                             -0.02,
-                             0.3,
-                             rng.Uniform(-0.6, 0.6)};
+                             -0x1.fffp-11,  // the small-angle series up to 2^-10
+                             3e-5,         std::exp2(rng.Uniform(-27.0, -10.0)),
+                             1e-4,         -0.02,
+                             0.3,          rng.Uniform(-0.6, 0.6)};
     // Offsets on the lane centre and at the 1 m of the near-centre shortcut.
     const double offsets[] = {0.0, -0.0, 1e-13, -0.7, 1.0, -1.0, rng.Uniform(-3.0, 3.0)};
     // Non-finite speeds take the general step.
@@ -142,7 +139,7 @@ TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros
     INFO("case " << k);
     RequireSameState(v, expected);
   }
-  CHECK(aligned > 5000);  // the aligned step is exercised
+  CHECK(aligned > 3000);  // the aligned step is exercised
 }
 
 TEST_CASE("an aligned step into the lanes' span from far outside it updates the lane",

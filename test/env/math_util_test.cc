@@ -1,13 +1,19 @@
 // highway-env / NumPy scalar semantics and the exactness of the libm shortcuts.
 #include "env/math_util.h"
 
+#include <bit>
 #include <catch2/catch.hpp>
+#include <cstdint>
 
 #include "env/numpy_rng.h"
 #include "env/road.h"
 
 namespace fullcycle::env {
 namespace {
+
+bool SameBits(double a, double b) {
+  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
+}
 
 TEST_CASE("Pow2 equals glibc pow(x, 2.0) bit for bit", "[math]") {
   // This file is compiled with -fno-builtin-pow, so std::pow below is glibc's.
@@ -71,6 +77,61 @@ TEST_CASE("Pow2's integer test of the square's rounding error equals the exact e
   CHECK(near < checked);
   CHECK(wide > checked / 4);
   CHECK(wide < checked * 3 / 4);
+}
+
+TEST_CASE("small angles: the series where certain, glibc elsewhere, equal glibc bit for bit",
+          "[math]") {
+  // glibc through pointers, so that no sin and cos pair is fused into a sincos call here.
+  double (*volatile sin_fn)(double) = std::sin;
+  double (*volatile cos_fn)(double) = std::cos;
+  double (*volatile tan_fn)(double) = std::tan;
+  double (*volatile atan_fn)(double) = std::atan;
+  double (*volatile asin_fn)(double) = std::asin;
+  NumpyRng rng(11);
+  constexpr int kSamples = 1000000;
+  int mismatches = 0;
+  int certain = 0;
+  int uncertain = 0;
+  double sum_value = 0.0;  // unused results of the certainty tests
+  for (int i = 0; i < kSamples; ++i) {
+    // Magnitudes uniform in log over [2^-27, 2^-10), and the doubles next to both ends.
+    double x = std::exp2(rng.Uniform(-27.0, -10.0));
+    if (i % 64 == 0) x = std::nextafter(kSmallAngle, 0.0);
+    if (i % 64 == 1) x = kSmallAngle;
+    if (i % 64 == 2) x = kTinyAngle;
+    if (i % 64 == 3) x = std::nextafter(kTinyAsin, 1.0);
+    if (rng.Integers(2) == 0) x = -x;
+    double s = 0.0;
+    double c = 0.0;
+    SinCos(x, s, c);
+    mismatches += !SameBits(Sin(x), sin_fn(x)) + !SameBits(s, sin_fn(x));
+    mismatches += !SameBits(Cos(x), cos_fn(x)) + !SameBits(c, cos_fn(x));
+    mismatches += !SameBits(Tan(x), tan_fn(x)) + !SameBits(Atan(x), atan_fn(x));
+    mismatches += !SameBits(Asin(x), asin_fn(x));
+    if (std::fabs(x) < kSmallAngle && std::fabs(x) >= kTinyAsin) {
+      double value = 0.0;
+      const bool series[] = {OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, value),
+                             CosSeries(x, value),
+                             OddSeries(x, 1.0 / 3, 2.0 / 15, 17.0 / 315, value),
+                             OddSeries(x, -1.0 / 3, 1.0 / 5, -1.0 / 7, value),
+                             OddSeries(x, 1.0 / 6, 3.0 / 40, 5.0 / 112, value)};
+      for (const bool is_certain : series) (is_certain ? certain : uncertain) += 1;
+      sum_value += value;
+    }
+  }
+  // Beyond the series, SinCos's sincos call gives sin's and cos's values too.
+  for (int i = 0; i < 200000; ++i) {
+    const double x = rng.Uniform(-4.0, 4.0);
+    double s = 0.0;
+    double c = 0.0;
+    SinCos(x, s, c);
+    mismatches += !SameBits(s, sin_fn(x)) + !SameBits(c, cos_fn(x));
+  }
+  CHECK(mismatches == 0);
+  // The series decide nearly every call, and some are left to glibc.
+  INFO("certain " << certain << ", uncertain " << uncertain << " (" << sum_value << ")");
+  CHECK(uncertain > 0);
+  CHECK(uncertain < certain / 1000);
 }
 
 TEST_CASE("wrap_to_pi uses a floor modulo", "[math]") {
