@@ -127,6 +127,11 @@ inline constexpr double kSmallAngle = 0x1p-10;
   return CertainSum(x, (x * x2) * (c3 + x2 * (c5 + x2 * c7)), value);
 }
 
+// x - x^3 / 6 + x^5 / 120 - x^7 / 5040, rounded, and whether CertainSum certifies it.
+[[gnu::always_inline]] inline bool SinSeries(double x, double& value) {
+  return OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, value);
+}
+
 // 1 - x^2 / 2 + x^4 / 24 - x^6 / 720, rounded, and whether CertainSum certifies it.
 [[gnu::always_inline]] inline bool CosSeries(double x, double& value) {
   const double x2 = x * x;
@@ -140,9 +145,7 @@ inline double Sin(double x) {
   const double magnitude = std::fabs(x);
   if (magnitude < kTinyAngle) return x;
   double value;
-  if (magnitude < kSmallAngle && OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, value)) {
-    return value;
-  }
+  if (magnitude < kSmallAngle && SinSeries(x, value)) return value;
   return CallLibm(LibmFunction::kSin, x);
 }
 inline double Cos(double x) {
@@ -186,7 +189,7 @@ inline void SinCos(double x, double& sin_x, double& cos_x) {
     return;
   }
   if (magnitude < kSmallAngle) {
-    const bool sin_certain = OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, sin_x);
+    const bool sin_certain = SinSeries(x, sin_x);
     const bool cos_certain = CosSeries(x, cos_x);
     if (sin_certain && cos_certain) return;
   }
