@@ -132,6 +132,17 @@ inline constexpr double kSmallAngle = 0x1p-10;
   return OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, value);
 }
 
+// The same for tan (x + x^3 / 3 + 2 x^5 / 15 + 17 x^7 / 315), atan and asin.
+[[gnu::always_inline]] inline bool TanSeries(double x, double& value) {
+  return OddSeries(x, 1.0 / 3, 2.0 / 15, 17.0 / 315, value);
+}
+[[gnu::always_inline]] inline bool AtanSeries(double x, double& value) {
+  return OddSeries(x, -1.0 / 3, 1.0 / 5, -1.0 / 7, value);
+}
+[[gnu::always_inline]] inline bool AsinSeries(double x, double& value) {
+  return OddSeries(x, 1.0 / 6, 3.0 / 40, 5.0 / 112, value);
+}
+
 // 1 - x^2 / 2 + x^4 / 24 - x^6 / 720, rounded, and whether CertainSum certifies it.
 [[gnu::always_inline]] inline bool CosSeries(double x, double& value) {
   const double x2 = x * x;
@@ -159,23 +170,21 @@ inline double Tan(double x) {
   const double magnitude = std::fabs(x);
   if (magnitude < kTinyAngle) return x;
   double value;
-  if (magnitude < kSmallAngle && OddSeries(x, 1.0 / 3, 2.0 / 15, 17.0 / 315, value)) {
-    return value;
-  }
+  if (magnitude < kSmallAngle && TanSeries(x, value)) return value;
   return CallLibm(LibmFunction::kTan, x);
 }
 inline double Atan(double x) {
   const double magnitude = std::fabs(x);
   if (magnitude < kTinyAngle) return x;
   double value;
-  if (magnitude < kSmallAngle && OddSeries(x, -1.0 / 3, 1.0 / 5, -1.0 / 7, value)) return value;
+  if (magnitude < kSmallAngle && AtanSeries(x, value)) return value;
   return CallLibm(LibmFunction::kAtan, x);
 }
 inline double Asin(double x) {
   const double magnitude = std::fabs(x);
   if (magnitude < kTinyAsin) return x;
   double value;
-  if (magnitude < kSmallAngle && OddSeries(x, 1.0 / 6, 3.0 / 40, 5.0 / 112, value)) return value;
+  if (magnitude < kSmallAngle && AsinSeries(x, value)) return value;
   return CallLibm(LibmFunction::kAsin, x);
 }
 

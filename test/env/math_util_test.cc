@@ -110,10 +110,8 @@ TEST_CASE("small angles: the series where certain, glibc elsewhere, equal glibc 
     mismatches += !SameBits(Asin(x), asin_fn(x));
     if (std::fabs(x) < kSmallAngle && std::fabs(x) >= kTinyAsin) {
       double value = 0.0;
-      const bool series[] = {SinSeries(x, value), CosSeries(x, value),
-                             OddSeries(x, 1.0 / 3, 2.0 / 15, 17.0 / 315, value),
-                             OddSeries(x, -1.0 / 3, 1.0 / 5, -1.0 / 7, value),
-                             OddSeries(x, 1.0 / 6, 3.0 / 40, 5.0 / 112, value)};
+      const bool series[] = {SinSeries(x, value), CosSeries(x, value), TanSeries(x, value),
+                             AtanSeries(x, value), AsinSeries(x, value)};
       for (const bool is_certain : series) (is_certain ? certain : uncertain) += 1;
       sum_value += value;
     }
