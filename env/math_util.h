@@ -97,13 +97,17 @@ inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
 // asin as x + t and cos as 1 + t, t from a fixed polynomial in double precision (sin: its Taylor
 // terms to x^11 for |x| < 0.126; tan for |x| <= 0.0608, atan for |x| < 1/16, asin for |x| < 1/8;
 // cos: 1 - x^2 (1/2 - ...) from its table's entry for 0, which serves |x| < 2^-8), and rounds the
-// sum once (glibc 2.36 source). Such a t is within a few units in its last place of the exact
-// sin x - x (etc.), about 2^-50 |t|; here t comes from the Taylor series to x^7 (cos: x^6),
-// truncated below 2^-60 |t| and rounded within 2^-50 |t|. Where the exact sum lies farther than
-// 2^-40 |t| from every midpoint between doubles, glibc's rounded sum and ours are the same double;
-// elsewhere (about 2 in 10,000 calls over this range) glibc is called. (glibc's documented maximum
-// errors, 0.501 to 0.513 ULP, do not give this bound by themselves: it is the structure of its
-// evaluation.) math_util_test compares 4.5 million of them with glibc.
+// sum once (glibc 2.36 source; below about 2^-26 its sin, tan and atan return x, which the sum
+// then rounds to as well). Such a t is within a few units in its last place of the exact sin x - x
+// (etc.), about 2^-51 |t| (asin's 2^-46: its leading coefficient is a fitted one, not 1/6; an
+// independent review re-derived these bounds from glibc's formulas). Here t comes from the Taylor
+// series to x^7 (cos: x^6), truncated below 2^-60 |t| and rounded within 2^-50 |t|. Where the
+// exact sum lies farther than 2^-40 |t| from every midpoint between doubles, glibc's rounded sum
+// and ours are the same double; elsewhere glibc is called: about 1 in 10,000 calls over this range
+// for sin and asin, 2 for tan and atan, and 3% for cos (whose sum rounds to 1.0, a power of two,
+// for |x| below 2^-26.5). (glibc's documented maximum errors, 0.501 to 0.513 ULP, do not give this
+// bound by themselves: it is the structure of its evaluation.) math_util_test compares 4.5 million
+// of them with glibc.
 inline constexpr double kSmallAngle = 0x1p-10;
 
 // base + t rounded, into `sum`; whether it is the double glibc's base + t rounds to (above).
@@ -211,7 +215,7 @@ inline void SinCos(double x, double& sin_x, double& cos_x) {
 
 namespace detail {
 
-// Whether the exact square of x lies within 0.48 ULP of p = x * x, for p in [2^-40, 2^40] and no
+// Whether the exact square of x lies within 0.48 ULP of p = x * x, for p in [2^-40, 2^41) and no
 // power of two (where the ULP changes), from integer arithmetic alone. x's 53-bit significand m
 // squared is an integer of 106 bits (m >= 2^52.5) or 105, and p keeps its top 53 bits, rounded
 // (without carrying into the next binade: p is no power of two). The 53 or 52 dropped bits are
@@ -232,7 +236,7 @@ inline bool SquareNearRounding(double x) {
 // glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
 // square. glibc's pow is within ulperr_exp + |y ln x| relerr_log 2^53 ULP of the exact value
 // (its e_pow.c error analysis: ulperr_exp <= 0.511, relerr_log <= 1.5 2^-68, without FMA), so
-// for 2^-20 <= |x| <= 2^20 (|2 ln x| <= 27.8) within 0.5123 ULP. Where the exact square lies
+// for 2^-20 <= |x| < 2^20.5 (|2 ln x| < 28.4) within 0.5123 ULP. Where the exact square lies
 // within 0.48 ULP of x * x (and x * x is no power of two, where the ULP changes), every other
 // double is over 0.52 ULP away and pow cannot return anything but x * x. Elsewhere (about one
 // square in 25) pow itself is called. No FMA instruction is needed to tell (SquareNearRounding).
@@ -241,7 +245,7 @@ inline double Pow2(double x) {
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
   const int exponent = static_cast<int>((bits >> 52) & 0x7ff);
   constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
-  // p within [2^-40, 2^40] (so |x| within [2^-20, 2^20]), not a power of two.
+  // p within [2^-40, 2^41) (so 2^-20 <= |x| < 2^20.5), not a power of two.
   constexpr int kBias = 1023;
   if (exponent < kBias - 40 || exponent > kBias + 40 || (bits & kMantissa) == 0) {
     return CallLibm(LibmFunction::kPow, x, 2.0);
