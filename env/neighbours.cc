@@ -15,9 +15,11 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
   std::vector<double>& xs = order.x;
   xs.resize(n);
   for (std::size_t k = 0; k < n; ++k) xs[k] = vehicles[static_cast<std::size_t>(index[k])].x;
+  bool ties = false;
   for (std::size_t k = 1; k < n; ++k) {
-    const int moving = index[k];
     const double x = xs[k];
+    if (x > xs[k - 1]) continue;  // in place, and no tie with the sorted part before it
+    const int moving = index[k];
     std::size_t m = k;
     while (m > 0 && (x < xs[m - 1] || (x == xs[m - 1] && moving < index[m - 1]))) {
       index[m] = index[m - 1];
@@ -26,7 +28,11 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
     }
     index[m] = moving;
     xs[m] = x;
+    // Two equal x's end up adjacent, and are adjacent when the later of them is placed (nothing
+    // can lie between them in any part of the order): its neighbours then tell.
+    ties = ties || (m > 0 && xs[m - 1] == x) || (m < k && xs[m + 1] == x);
   }
+  order.has_ties = ties;
 }
 
 void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_order,
@@ -35,24 +41,16 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_orde
   capacity_ = n;
   counts_.assign(static_cast<std::size_t>(lanes_count), 0);
   has_ties_.assign(static_cast<std::size_t>(lanes_count), 0);
-  const std::size_t entries = static_cast<std::size_t>(lanes_count) * static_cast<std::size_t>(n);
-  members_.resize(entries);
-  member_x_.resize(entries);
+  members_.resize(static_cast<std::size_t>(lanes_count) * static_cast<std::size_t>(n));
   own_position_.resize(static_cast<std::size_t>(n));
   // Raw pointers: the stores below then cannot alias the vectors' own fields.
   int* counts = counts_.data();
-  char* ties = has_ties_.data();
   int* members = members_.data();
-  double* member_x = member_x_.data();
   int* own_position = own_position_.data();
-  // Appends vehicle i at x to `lane`'s row, returns its position there. Rows fill in x order, so
-  // equal x's are adjacent.
-  auto add = [&](int i, double x, int lane) {
+  // Appends vehicle i to `lane`'s row, returns its position there. Rows fill in x order.
+  auto add = [&](int i, int lane) {
     const int count = counts[lane];
-    const std::ptrdiff_t entry = static_cast<std::ptrdiff_t>(lane) * n + count;
-    if (count > 0 && member_x[entry - 1] == x) ties[lane] = 1;
-    members[entry] = i;
-    member_x[entry] = x;
+    members[static_cast<std::ptrdiff_t>(lane) * n + count] = i;
     counts[lane] = count + 1;
     return count;
   };
@@ -68,31 +66,39 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_orde
       // Within 1 m of its lane's centre (most vehicles: on it, or settling within rounding of it
       // after a lane change): every other centre is over 3 m away, and its own lane holds it
       // wherever x is on the lane longitudinally.
-      if (Road::OnLaneLongitudinally(x)) own = add(i, x, v.lane);
+      if (Road::OnLaneLongitudinally(x)) own = add(i, v.lane);
     } else {
       // Centres are 4 m apart, so only the lanes just below and above y can be within 3 m (a
       // clipped candidate lies over 4 m away and fails the test).
       const LanePair lanes = Road::BracketingLanes(v.y, lanes_count);
       if (Road::OnLane(x, v.y, lanes.first, kMargin)) {
-        const int position = add(i, x, lanes.first);
+        const int position = add(i, lanes.first);
         if (v.lane == lanes.first) own = position;
       }
       if (lanes.second != lanes.first && Road::OnLane(x, v.y, lanes.second, kMargin)) {
-        const int position = add(i, x, lanes.second);
+        const int position = add(i, lanes.second);
         if (v.lane == lanes.second) own = position;
       }
     }
     own_position[i] = own;
   }
+  // Equal x's within a row need Find's careful search; there are none without equal x's at all.
+  if (!x_order.has_ties) return;
+  for (int lane = 0; lane < lanes_count; ++lane) {
+    const int* row = members + static_cast<std::ptrdiff_t>(lane) * n;
+    for (int e = 1; e < counts[lane]; ++e) {
+      if (X(vehicles, row[e]) == X(vehicles, row[e - 1])) has_ties_[lane] = 1;
+    }
+  }
 }
 
-int LaneIndex::LowerBound(double s, int lane) const {
-  const double* xs = member_x_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
+int LaneIndex::LowerBound(const std::vector<Vehicle>& vehicles, double s, int lane) const {
+  const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
   int low = 0;
   int high = counts_[static_cast<std::size_t>(lane)];
   while (low < high) {
     const int mid = (low + high) / 2;
-    if (xs[mid] < s) {
+    if (X(vehicles, members[mid]) < s) {
       low = mid + 1;
     } else {
       high = mid;
@@ -104,10 +110,10 @@ int LaneIndex::LowerBound(double s, int lane) const {
 Neighbours LaneIndex::Find(const std::vector<Vehicle>& vehicles, int self, int lane) const {
   const double s = vehicles[static_cast<std::size_t>(self)].x;
   const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
-  const double* xs = member_x_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
   const int count = counts_[static_cast<std::size_t>(lane)];
+  auto xs = [&](int position) { return X(vehicles, members[position]); };
   // First member with x >= s (members are sorted by (x, road index)).
-  const int low = LowerBound(s, lane);
+  const int low = LowerBound(vehicles, s, lane);
   Neighbours result;
   if (!has_ties_[static_cast<std::size_t>(lane)]) {
     // Distinct x's: the entries around `low`, stepping over the vehicle's own entry.
@@ -120,18 +126,18 @@ Neighbours LaneIndex::Find(const std::vector<Vehicle>& vehicles, int self, int l
   int k = low;
   if (k < count && members[k] == self) ++k;
   if (k < count) {
-    const double front_x = xs[k];
+    const double front_x = xs(k);
     int best = k;
-    for (int m = k + 1; m < count && xs[m] == front_x; ++m) {
+    for (int m = k + 1; m < count && xs(m) == front_x; ++m) {
       if (members[m] != self) best = m;
     }
     result.front = members[best];
   }
   // Rear: the largest x < s; among equal x the earliest in road order (the first of the run).
   if (low > 0) {
-    const double rear_x = xs[low - 1];
+    const double rear_x = xs(low - 1);
     int first = low - 1;
-    while (first > 0 && xs[first - 1] == rear_x) --first;
+    while (first > 0 && xs(first - 1) == rear_x) --first;
     result.rear = members[first];
   }
   return result;

@@ -19,11 +19,13 @@ struct Neighbours {
 struct XOrder {
   std::vector<int> index;
   std::vector<double> x;  // x[k] = vehicles[index[k]].x
+  bool has_ties = false;  // two vehicles share an x
 };
 
 // Sorts `order` for the vehicles' current positions, starting from its previous order (reset to
 // 0..n-1 when the vehicle count changed). Insertion sort: the order barely changes between
-// calls, and an already sorted order costs one comparison per vehicle.
+// calls, and an already sorted order costs one comparison per vehicle. Also tells whether two
+// vehicles share an x.
 void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order);
 
 class LaneIndex {
@@ -55,13 +57,16 @@ class LaneIndex {
   }
 
  private:
+  // vehicles[i].x (the rows hold indices; x is read where it is needed).
+  static double X(const std::vector<Vehicle>& vehicles, int i) {
+    return vehicles[static_cast<std::size_t>(i)].x;
+  }
   // The first position in `lane`'s row whose x is >= s.
-  int LowerBound(double s, int lane) const;
+  int LowerBound(const std::vector<Vehicle>& vehicles, double s, int lane) const;
 
   int capacity_ = 0;               // vehicles per lane row of members_
   std::vector<int> counts_;        // vehicles on each lane
   std::vector<int> members_;       // lane-major rows of vehicle indices, sorted by (x, index)
-  std::vector<double> member_x_;   // the x of each entry of members_
   std::vector<char> has_ties_;     // per lane: two members share an x
   std::vector<int> own_position_;  // per vehicle: its position in its own lane's row, or -1
 };

@@ -37,6 +37,8 @@ Neighbours Scan(const std::vector<Vehicle>& vehicles, int self, int lane) {
 
 std::vector<Vehicle> RandomScene(NumpyRng& rng, int lanes_count) {
   const int n = 1 + static_cast<int>(rng.Integers(30));
+  // Half the scenes with coarse x's, which make ties common; the others (almost surely) without.
+  const bool coarse = rng.Integers(2) == 0;
   // Settling after a lane change leaves vehicles within rounding of a centre (1e-13), so the
   // index has a path for |r| < 1.
   const double offsets[] = {0.0, 1e-13, -1e-13, 0.999, -0.999, 1.0, -1.0,
@@ -45,9 +47,9 @@ std::vector<Vehicle> RandomScene(NumpyRng& rng, int lanes_count) {
   road.lanes_count = lanes_count;
   std::vector<Vehicle> vehicles(static_cast<std::size_t>(n));
   for (Vehicle& v : vehicles) {
-    // Coarse x's make ties common; some vehicles off the lane centres, some between lanes.
-    v.x = rng.Integers(2) == 0 ? 0.5 * static_cast<double>(rng.Integers(24))
-                               : rng.Uniform(-10.0, 40.0);
+    // Some vehicles off the lane centres, some between lanes.
+    v.x = coarse && rng.Integers(2) == 0 ? 0.5 * static_cast<double>(rng.Integers(24))
+                                         : rng.Uniform(-10.0, 40.0);
     const int lane = static_cast<int>(rng.Integers(lanes_count));
     const double offset =
         rng.Integers(3) == 0 ? rng.Uniform(-4.0, 4.0) : offsets[rng.Integers(std::size(offsets))];
@@ -62,6 +64,7 @@ TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighb
   LaneIndex index;
   XOrder order;
   int ties_seen = 0;
+  int scenes_without_ties = 0;
   for (int scene = 0; scene < 3000; ++scene) {
     const int lanes_count = 1 + static_cast<int>(rng.Integers(5));
     const std::vector<Vehicle> vehicles = RandomScene(rng, lanes_count);
@@ -69,14 +72,20 @@ TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighb
     const std::vector<int>& sorted = order.index;
     REQUIRE(sorted.size() == vehicles.size());
     REQUIRE(order.x.size() == vehicles.size());
+    bool scene_has_ties = false;
     for (std::size_t k = 0; k < sorted.size(); ++k) {
       REQUIRE(order.x[k] == vehicles[static_cast<std::size_t>(sorted[k])].x);
       if (k == 0) continue;
       const Vehicle& a = vehicles[static_cast<std::size_t>(sorted[k - 1])];
       const Vehicle& b = vehicles[static_cast<std::size_t>(sorted[k])];
       REQUIRE((a.x < b.x || (a.x == b.x && sorted[k - 1] < sorted[k])));
-      if (a.x == b.x) ++ties_seen;
+      if (a.x == b.x) {
+        ++ties_seen;
+        scene_has_ties = true;
+      }
     }
+    REQUIRE(order.has_ties == scene_has_ties);
+    if (!scene_has_ties) ++scenes_without_ties;
     index.Build(vehicles, order, lanes_count);
     for (int self = 0; self < static_cast<int>(vehicles.size()); ++self) {
       for (int lane = 0; lane < lanes_count; ++lane) {
@@ -92,7 +101,8 @@ TEST_CASE("lane index queries equal highway-env's neighbour scan", "[env][neighb
       REQUIRE(own.rear == expected.rear);
     }
   }
-  CHECK(ties_seen > 1000);  // the tie-breaking paths were exercised
+  CHECK(ties_seen > 1000);            // the tie-breaking paths were exercised
+  CHECK(scenes_without_ties > 1000);  // and the rows without ties
 }
 
 // get_closest_lane_index as highway-env writes it: the first argmin over all lanes of
