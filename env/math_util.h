@@ -101,13 +101,16 @@ inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
 // then rounds to as well). Such a t is within a few units in its last place of the exact sin x - x
 // (etc.), about 2^-51 |t| (asin's 2^-46: its leading coefficient is a fitted one, not 1/6; an
 // independent review re-derived these bounds from glibc's formulas). Here t comes from the Taylor
-// series to x^7 (cos: x^6), truncated below 2^-60 |t| and rounded within 2^-50 |t|. Where the
-// exact sum lies farther than 2^-40 |t| from every midpoint between doubles, glibc's rounded sum
-// and ours are the same double; elsewhere glibc is called: about 1 in 10,000 calls over this range
-// for sin and asin, 2 for tan and atan, and 3% for cos (whose sum rounds to 1.0, a power of two,
-// for |x| below 2^-26.5). (glibc's documented maximum errors, 0.501 to 0.513 ULP, do not give this
-// bound by themselves: it is the structure of its evaluation.) math_util_test compares 4.5 million
-// of them with glibc.
+// series to x^5 (cos: x^4), rounded within 2^-51 |t| and truncated within 3/7 x^4 |t| < 0.43
+// 2^-40 |t| (atan's first omitted term, x^7 / 7, against its x^3 / 3; asin: 0.27 2^-40, tan: 0.17
+// 2^-40, sin and cos below 2^-48): one term fewer than to x^7, to shorten the chain of dependent
+// operations, as the 2^-40 margin allows (ours and glibc's errors add up to under 0.45 of it).
+// Where the exact sum lies farther than 2^-40 |t| from every midpoint between doubles, glibc's
+// rounded sum and ours are the same double; elsewhere glibc is called: about 1 in 10,000 calls over
+// this range for sin and asin, 2 for tan and atan, and 3% for cos (whose sum rounds to 1.0, a power
+// of two, for |x| below 2^-26.5). (glibc's documented maximum errors, 0.501 to 0.513 ULP, do not
+// give this bound by themselves: it is the structure of its evaluation.) math_util_test
+// compares 4.5 million of them with glibc.
 inline constexpr double kSmallAngle = 0x1p-10;
 
 // base + t rounded, into `sum`; whether it is the double glibc's base + t rounds to (above).
@@ -124,33 +127,41 @@ inline constexpr double kSmallAngle = 0x1p-10;
   return std::fabs(error) < half_ulp - margin && (bits & kMantissa) != 0;
 }
 
-// x + x^3 (c3 + x^2 (c5 + x^2 c7)), rounded, and whether CertainSum certifies it.
-[[gnu::always_inline]] inline bool OddSeries(double x, double c3, double c5, double c7,
-                                             double& value) {
+namespace detail {
+
+// The t of the small-angle sums: x^3 (c3 + x^2 c5) of x + t for sin (x - x^3 / 6 + x^5 / 120),
+// tan (x + x^3 / 3 + 2 x^5 / 15), atan (x - x^3 / 3 + x^5 / 5) and asin (x + x^3 / 6 +
+// 3 x^5 / 40); x^2 (-1/2 + x^2 / 24) of 1 + t for cos.
+[[gnu::always_inline]] inline double OddTerm(double x, double c3, double c5) {
   const double x2 = x * x;
-  return CertainSum(x, (x * x2) * (c3 + x2 * (c5 + x2 * c7)), value);
+  return (x * x2) * (c3 + x2 * c5);
+}
+[[gnu::always_inline]] inline double SinTerm(double x) { return OddTerm(x, -1.0 / 6, 1.0 / 120); }
+[[gnu::always_inline]] inline double TanTerm(double x) { return OddTerm(x, 1.0 / 3, 2.0 / 15); }
+[[gnu::always_inline]] inline double AtanTerm(double x) { return OddTerm(x, -1.0 / 3, 1.0 / 5); }
+[[gnu::always_inline]] inline double AsinTerm(double x) { return OddTerm(x, 1.0 / 6, 3.0 / 40); }
+[[gnu::always_inline]] inline double CosTerm(double x) {
+  const double x2 = x * x;
+  return x2 * (-1.0 / 2 + x2 * (1.0 / 24));
 }
 
-// x - x^3 / 6 + x^5 / 120 - x^7 / 5040, rounded, and whether CertainSum certifies it.
+}  // namespace detail
+
+// The small-angle sums, rounded, and whether CertainSum certifies them.
 [[gnu::always_inline]] inline bool SinSeries(double x, double& value) {
-  return OddSeries(x, -1.0 / 6, 1.0 / 120, -1.0 / 5040, value);
+  return CertainSum(x, detail::SinTerm(x), value);
 }
-
-// The same for tan (x + x^3 / 3 + 2 x^5 / 15 + 17 x^7 / 315), atan and asin.
 [[gnu::always_inline]] inline bool TanSeries(double x, double& value) {
-  return OddSeries(x, 1.0 / 3, 2.0 / 15, 17.0 / 315, value);
+  return CertainSum(x, detail::TanTerm(x), value);
 }
 [[gnu::always_inline]] inline bool AtanSeries(double x, double& value) {
-  return OddSeries(x, -1.0 / 3, 1.0 / 5, -1.0 / 7, value);
+  return CertainSum(x, detail::AtanTerm(x), value);
 }
 [[gnu::always_inline]] inline bool AsinSeries(double x, double& value) {
-  return OddSeries(x, 1.0 / 6, 3.0 / 40, 5.0 / 112, value);
+  return CertainSum(x, detail::AsinTerm(x), value);
 }
-
-// 1 - x^2 / 2 + x^4 / 24 - x^6 / 720, rounded, and whether CertainSum certifies it.
 [[gnu::always_inline]] inline bool CosSeries(double x, double& value) {
-  const double x2 = x * x;
-  return CertainSum(1.0, x2 * (-1.0 / 2 + x2 * (1.0 / 24 + x2 * (-1.0 / 720))), value);
+  return CertainSum(1.0, detail::CosTerm(x), value);
 }
 
 // libm functions with their exact value for tiny arguments (signed zero included) returned

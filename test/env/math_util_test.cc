@@ -1,8 +1,10 @@
 // highway-env / NumPy scalar semantics and the exactness of the libm shortcuts.
 #include "env/math_util.h"
 
+#include <algorithm>
 #include <bit>
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <cstdint>
 
 #include "env/numpy_rng.h"
@@ -129,6 +131,57 @@ TEST_CASE("small angles: the series where certain, glibc elsewhere, equal glibc 
   INFO("certain " << certain << ", uncertain " << uncertain << " (" << sum_value << ")");
   CHECK(uncertain > 0);
   CHECK(uncertain < certain / 1000);
+}
+
+TEST_CASE("small angles: each series' t is within 0.45 2^-40 |t| of the exact one", "[math]") {
+  // The certification's margin (2^-40 |t|) must cover the series' own error and glibc's (2^-46
+  // at most): the truncated series against their Taylor terms to x^11 in long double (64-bit
+  // significand; the terms omitted there are below 2^-70 |t| for |x| < 2^-10).
+  using Term = double (*)(double);
+  struct Case {
+    const char* name;
+    Term term;
+    long double c[5];  // the Taylor coefficients of x^3 .. x^11 (cos: x^2 .. x^10)
+    bool even;
+  };
+  const Case cases[] = {
+      {"sin",
+       detail::SinTerm,
+       {-1.0L / 6, 1.0L / 120, -1.0L / 5040, 1.0L / 362880, -1.0L / 39916800},
+       false},
+      {"tan",
+       detail::TanTerm,
+       {1.0L / 3, 2.0L / 15, 17.0L / 315, 62.0L / 2835, 1382.0L / 155925},
+       false},
+      {"atan", detail::AtanTerm, {-1.0L / 3, 1.0L / 5, -1.0L / 7, 1.0L / 9, -1.0L / 11}, false},
+      {"asin",
+       detail::AsinTerm,
+       {1.0L / 6, 3.0L / 40, 5.0L / 112, 35.0L / 1152, 63.0L / 2816},
+       false},
+      {"cos",
+       detail::CosTerm,
+       {-1.0L / 2, 1.0L / 24, -1.0L / 720, 1.0L / 40320, -1.0L / 3628800},
+       true},
+  };
+  NumpyRng rng(23);
+  for (const Case& c : cases) {
+    double worst = 0.0;  // the largest |t - exact| / (2^-40 |exact|)
+    for (int i = 0; i < 200000; ++i) {
+      double x = std::exp2(rng.Uniform(-27.0, -10.0));
+      if (i == 0) x = std::nextafter(kSmallAngle, 0.0);
+      if (rng.Integers(2) == 0) x = -x;
+      const long double lx = x;
+      const long double x2 = lx * lx;
+      long double exact = 0.0L;
+      for (int k = 4; k >= 0; --k) exact = exact * x2 + c.c[k];
+      exact *= c.even ? x2 : lx * x2;
+      const long double error = std::fabs(static_cast<long double>(c.term(x)) - exact);
+      worst = std::max(worst, static_cast<double>(error / (0x1p-40L * std::fabs(exact))));
+    }
+    INFO(c.name << ": worst error " << worst << " 2^-40 |t|");
+    CHECK(worst < 0.45);
+    CHECK(worst > 0.0);
+  }
 }
 
 TEST_CASE("wrap_to_pi uses a floor modulo", "[math]") {
