@@ -179,7 +179,8 @@ void HandleCollisions(std::vector<Vehicle>& vehicles, const XOrder& x_order, dou
   const double* xs = x_order.x.data();
   std::vector<std::pair<int, int>>& pairs = scratch.pairs;
   pairs.clear();
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0; k + 1 < n; ++k) {
+    if (!(xs[k + 1] - xs[k] <= reach)) continue;  // most vehicles: none within reach ahead
     const int i = index[k];
     for (int m = k + 1; m < n && xs[m] - xs[k] <= reach; ++m) {
       const int j = index[m];
