@@ -33,9 +33,13 @@ inline double NotZero(double x) {
   return x >= 0 ? kEps : -kEps;
 }
 
-// Python float modulo: the result has the sign of the divisor, zero is +0 for b > 0.
+// Python float modulo: the result has the sign of the divisor, zero is +0 for b > 0. fmod(a, 1)
+// is a's fractional part, a minus its truncation: exact, so without the call for |a| < 2^52 (the
+// lane-change timers of every spawn; fmod's -0 for a negative integer a becomes +0 below anyway).
 inline double PyMod(double a, double b) {
-  double m = std::fmod(a, b);
+  double m = b == 1.0 && std::fabs(a) < 0x1p52
+                 ? a - static_cast<double>(static_cast<std::int64_t>(a))
+                 : std::fmod(a, b);
   if (m != 0.0) {
     if ((b < 0) != (m < 0)) m += b;
   } else {

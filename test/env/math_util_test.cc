@@ -6,6 +6,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 
 #include "env/numpy_rng.h"
 #include "env/road.h"
@@ -191,6 +192,49 @@ TEST_CASE("wrap_to_pi uses a floor modulo", "[math]") {
   CHECK(WrapToPi(3 * kPi / 2) == Approx(-kPi / 2));
   CHECK(PyMod(-1.0, 3.0) == 2.0);
   CHECK(std::signbit(PyMod(-3.0, 3.0)) == false);
+}
+
+TEST_CASE("Python's float modulo by 1 without fmod equals the fmod one bit for bit", "[math]") {
+  // Python's a % b written with fmod, as PyMod is for every other divisor.
+  auto reference = [](double a, double b) {
+    double m = std::fmod(a, b);
+    if (m != 0.0) {
+      if ((b < 0) != (m < 0)) m += b;
+    } else {
+      m = std::copysign(0.0, b);
+    }
+    return m;
+  };
+  NumpyRng rng(29);
+  const double specials[] = {0.0,           -0.0,
+                             1.0,           -1.0,
+                             -3.0,          0.5,
+                             -0.5,          0x1p52,
+                             -0x1p52,       0x1p52 - 1,
+                             -(0x1p52 - 1), 0x1.fffffffffffffp51,
+                             1e300,         -std::numeric_limits<double>::denorm_min(),
+                             std::nan("")};
+  int mismatches = 0;
+  for (const double a : specials) mismatches += !SameBits(PyMod(a, 1.0), reference(a, 1.0));
+  for (int i = 0; i < 300000; ++i) {
+    // Spawn timers ((x + y) pi), small and large magnitudes of both signs, and integers.
+    double a = 0.0;
+    switch (i % 4) {
+      case 0:
+        a = (rng.Uniform(0.0, 3000.0) + 4.0 * static_cast<double>(rng.Integers(6))) * kPi;
+        break;
+      case 1:
+        a = rng.Uniform(-4.0, 4.0);
+        break;
+      case 2:
+        a = std::ldexp(rng.Uniform(-1.0, 1.0), static_cast<int>(rng.Integers(70)) - 10);
+        break;
+      default:
+        a = static_cast<double>(static_cast<std::int64_t>(rng.Integers(2001)) - 1000);
+    }
+    mismatches += !SameBits(PyMod(a, 1.0), reference(a, 1.0));
+  }
+  CHECK(mismatches == 0);
 }
 
 TEST_CASE("not_zero, clip, lmap and Python min/max", "[math]") {
