@@ -22,9 +22,9 @@ function(fullcycle_env_library target)
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
   # Link-time optimisation of the model in Release builds: about 2.4% more simulator steps/s
   # (fullcycle-bench sim, median of interleaved runs; bit-identical results). The objects hold
-  # GCC's intermediate code, so whatever links the library optimises it at link time, and it
-  # does so better (about 2.5% more steps/s) when that link is told -flto too: GCC's driver
-  # otherwise runs the link-time step through the linker plugin alone.
+  # GCC's intermediate code, so whatever links the library optimises it at link time; told
+  # -flto on that link too, GCC's link-time step gives faster code than when its driver starts
+  # that step on its own (measured: +1.6% steps/s on the paper road, bit-identical results).
   if(FULLCYCLE_ENV_IPO)
     set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
     target_link_options(${target} INTERFACE $<$<CONFIG:Release>:-flto=auto>)
