@@ -168,43 +168,39 @@ namespace detail {
   return CertainSum(1.0, detail::CosTerm(x), value);
 }
 
+namespace detail {
+
+// A libm function with its exact value `tiny_value` for |x| below `tiny` returned without the
+// call, and `Series`'s value where it is certain (small x); glibc's elsewhere.
+template <bool (*Series)(double, double&)>
+[[gnu::always_inline]] inline double WithShortcuts(double x, double tiny, double tiny_value,
+                                                   LibmFunction function) {
+  const double magnitude = std::fabs(x);
+  if (magnitude < tiny) return tiny_value;
+  double value;
+  if (magnitude < kSmallAngle && Series(x, value)) return value;
+  return CallLibm(function, x);
+}
+
+}  // namespace detail
+
 // libm functions with their exact value for tiny arguments (signed zero included) returned
 // without the call, and small ones computed where that is certain to give glibc's result.
 // Headings decay towards zero after lane changes, so both are common.
 inline double Sin(double x) {
-  const double magnitude = std::fabs(x);
-  if (magnitude < kTinyAngle) return x;
-  double value;
-  if (magnitude < kSmallAngle && SinSeries(x, value)) return value;
-  return CallLibm(LibmFunction::kSin, x);
+  return detail::WithShortcuts<SinSeries>(x, kTinyAngle, x, LibmFunction::kSin);
 }
 inline double Cos(double x) {
-  const double magnitude = std::fabs(x);
-  if (magnitude < kTinyAngle) return 1.0;
-  double value;
-  if (magnitude < kSmallAngle && CosSeries(x, value)) return value;
-  return CallLibm(LibmFunction::kCos, x);
+  return detail::WithShortcuts<CosSeries>(x, kTinyAngle, 1.0, LibmFunction::kCos);
 }
 inline double Tan(double x) {
-  const double magnitude = std::fabs(x);
-  if (magnitude < kTinyAngle) return x;
-  double value;
-  if (magnitude < kSmallAngle && TanSeries(x, value)) return value;
-  return CallLibm(LibmFunction::kTan, x);
+  return detail::WithShortcuts<TanSeries>(x, kTinyAngle, x, LibmFunction::kTan);
 }
 inline double Atan(double x) {
-  const double magnitude = std::fabs(x);
-  if (magnitude < kTinyAngle) return x;
-  double value;
-  if (magnitude < kSmallAngle && AtanSeries(x, value)) return value;
-  return CallLibm(LibmFunction::kAtan, x);
+  return detail::WithShortcuts<AtanSeries>(x, kTinyAngle, x, LibmFunction::kAtan);
 }
 inline double Asin(double x) {
-  const double magnitude = std::fabs(x);
-  if (magnitude < kTinyAsin) return x;
-  double value;
-  if (magnitude < kSmallAngle && AsinSeries(x, value)) return value;
-  return CallLibm(LibmFunction::kAsin, x);
+  return detail::WithShortcuts<AsinSeries>(x, kTinyAsin, x, LibmFunction::kAsin);
 }
 
 // Sin(x) and Cos(x), with one glibc sincos call where either needs glibc (its sine and cosine
