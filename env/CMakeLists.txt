@@ -25,7 +25,7 @@ function(fullcycle_env_library target)
   # GCC's intermediate code, so whatever links the library optimises it at link time; told
   # -flto on that link too, GCC's link-time step gives faster code than when its driver starts
   # that step on its own (measured on the paper road, bit-identical results: +2.5% steps/s for a
-  # small driver linking only the model, +0.4% for fullcycle-bench, medians of 14 interleaved runs).
+  # throwaway driver linking only the model, +0.4% for fullcycle-bench; 14 interleaved runs).
   if(FULLCYCLE_ENV_IPO)
     set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
     target_link_options(${target} INTERFACE $<$<CONFIG:Release>:-flto=auto>)
