@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
 #include "lib/csv.h"
 #include "lib/evaluate.h"
@@ -57,7 +58,7 @@ int main(int argc, char** argv) {
   app.add_option("--set", overrides, "Override a config key (repeatable; the value is YAML)");
   app.add_option("--episodes", options.episodes, "Episodes to run")
       ->default_val(100)
-      ->check(CLI::PositiveNumber);
+      ->check(fullcycle::apps::PositiveInteger());
   app.add_option("--seed", options.seed, "Seeds the env, the random actions and the attacks")
       ->default_val(0);
   app.add_option("--epsilon", options.epsilon, "Probability of a random action")

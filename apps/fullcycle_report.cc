@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.h"
 #include "lib/report_data.h"
 #include "lib/report_write.h"
 
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Report directory (created; files in it are replaced)")->required();
   app.add_option("--smooth", options.smooth, "Trailing moving-average window of the curves")
       ->default_val(20)
-      ->check(CLI::PositiveNumber);
+      ->check(fullcycle::apps::PositiveInteger());
   app.add_flag("--no-plots", no_plots, "Write the curve data and fig4.gp but do not run gnuplot");
   CLI11_PARSE(app, argc, argv);
   options.out_dir = out;

@@ -15,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "apps/cli_checks.h"
 #include "env/certified_pow.h"
 #include "env/config.h"
 #include "lib/attack_config_yaml.h"
@@ -125,12 +126,12 @@ void AddOptions(CLI::App& app, Options& options) {
                  "comma-separated actions consumed in order across episodes: " + lib::ActionList())
       ->required();
   app.add_option("--episodes", options.episodes, "number of episodes (resets)")
-      ->check(CLI::PositiveNumber)
+      ->check(fullcycle::apps::PositiveInteger())
       ->capture_default_str();
   app.add_option("--steps", options.steps,
                  "max env steps per episode [default: the config's duration in steps, i.e. "
                  "where highway-env truncates]")
-      ->check(CLI::PositiveNumber);
+      ->check(fullcycle::apps::PositiveInteger());
   app.add_flag("--continue-after-done", options.continue_after_done,
                "keep stepping after terminated/truncated until --steps (then exactly "
                "episodes x steps actions are needed)");

@@ -10,6 +10,7 @@
 
 #include "apps/bench/median.h"
 #include "apps/bench/sim_cases.h"
+#include "apps/cli_checks.h"
 #include "env/math_util.h"
 
 namespace fullcycle::env {
@@ -55,9 +56,10 @@ int main(int argc, char** argv) {
       "policy step and the steps/s it bounds (run it pinned to one core, e.g. taskset -c 1)"};
   long steps = 5000;
   int trials = 5;
-  app.add_option("--steps", steps, "Policy steps recorded per case")->check(CLI::PositiveNumber);
+  app.add_option("--steps", steps, "Policy steps recorded per case")
+      ->check(fullcycle::apps::PositiveInteger());
   app.add_option("--trials", trials, "Replays per case (median reported)")
-      ->check(CLI::PositiveNumber);
+      ->check(fullcycle::apps::PositiveInteger());
   CLI11_PARSE(app, argc, argv);
 
   std::printf("%-58s %12s %14s %16s\n", "case", "calls/step", "libm us/step", "ceiling steps/s");

@@ -10,6 +10,7 @@
 
 #include "apps/bench/median.h"
 #include "apps/bench/sim_cases.h"
+#include "apps/cli_checks.h"
 #include "env/certified_pow.h"
 
 namespace fullcycle::apps {
@@ -42,9 +43,9 @@ void AddSimBenchCommand(CLI::App& app) {
       "load only slows a trial down, so the best is the steadiest figure of the code)");
   static long steps = 20000;
   static int trials = 5;
-  cmd->add_option("--steps", steps, "Policy steps per trial")->check(CLI::PositiveNumber);
+  cmd->add_option("--steps", steps, "Policy steps per trial")->check(PositiveInteger());
   cmd->add_option("--trials", trials, "Trials per case (median reported)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveInteger());
   cmd->callback([] {
     std::printf("IDM pow kernel: %s (FULLCYCLE_POW_KERNEL=avx512|avx2|none selects one)\n",
                 env::PowPathName(env::AutoPowPath()));

@@ -16,6 +16,7 @@
 #include "agents/tensor_batch.h"
 #include "agents/textbook_update.h"
 #include "apps/bench/median.h"
+#include "apps/cli_checks.h"
 #include "env/numpy_rng.h"
 
 namespace fullcycle::apps {
@@ -160,8 +161,8 @@ void AddTrainBenchCommand(CLI::App& app) {
   static int updates = 200;
   static int trials = 5;
   cmd->add_option("--updates", updates, "Updates per trial and implementation")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--trials", trials, "Trials (median reported)")->check(CLI::PositiveNumber);
+      ->check(PositiveInteger());
+  cmd->add_option("--trials", trials, "Trials (median reported)")->check(PositiveInteger());
   cmd->callback([] { RunAll(updates, trials); });
 }
 

@@ -50,6 +50,13 @@ TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
       {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--set", "agent.network.hidden=[8]"});
   CHECK(mismatch.exit_code != 0);
   CHECK_FALSE(mismatch.err.empty());
+
+  // A count that is no positive integer says what is expected.
+  const testing::RunResult zero =
+      testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir,
+                         {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--episodes", "0"});
+  CHECK(zero.exit_code != 0);
+  CHECK_THAT(zero.err, Contains("--episodes: expected a positive integer, got \"0\""));
 }
 
 }  // namespace
