@@ -20,11 +20,10 @@ inline CLI::Validator PositiveInteger() {
         const char* first = text.data() + (!text.empty() && text.front() == '+' ? 1 : 0);
         const char* last = text.data() + text.size();
         long long value = 0;
+        const bool sign = first != last && *first == '-';  // from_chars takes a '-'
         const auto [end, error] = std::from_chars(first, last, value);
-        if (first != last && *first != '-' && end == last && error == std::errc() && value >= 1) {
-          return {};
-        }
-        if (error == std::errc::result_out_of_range) {
+        if (!sign && end == last && error == std::errc() && value >= 1) return {};
+        if (!sign && end == last && error == std::errc::result_out_of_range) {
           return "expected a positive integer below 2^63, got \"" + text + "\"";
         }
         return "expected a positive integer, got \"" + text + "\"";
