@@ -1,12 +1,49 @@
-// CLI11 validators shared by the apps, with messages that say what is expected.
+// What the apps share on their command lines: the exit code of bad input, flag parsing that
+// reports a bad flag in one line with that code, and validators whose messages say what is
+// expected.
 #pragma once
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
 #include <string>
 #include <system_error>
 
+#include "env/certified_pow.h"
+
 namespace fullcycle::apps {
+
+// The exit code of every app for bad input: a bad flag, config, file or value.
+inline constexpr int kExitBadInput = 2;
+
+// Parses the command line. --help prints its text and gives 0; a bad or missing flag prints
+// "<program>: <what is wrong> (see --help)" on one line of stderr and gives kExitBadInput
+// (CLI11_PARSE would exit 105-109, a code per error kind, after two lines). nullopt: go on.
+// Subcommand callbacks run inside, as with CLI11_PARSE.
+inline std::optional<int> ParseFlags(CLI::App& app, int argc, char** argv, const char* program) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& error) {
+    if (error.get_exit_code() == 0) return app.exit(error);
+    std::fprintf(stderr, "%s: %s (see --help)\n", program, error.what());
+    return kExitBadInput;
+  }
+  return std::nullopt;
+}
+
+// A bad FULLCYCLE_POW_KERNEL is bad input too: reported ("<program>: FULLCYCLE_POW_KERNEL=...")
+// with kExitBadInput before any work, not as an exception from the middle of a run.
+inline std::optional<int> CheckPowKernelVariable(const char* program) {
+  try {
+    (void)env::AutoPowPath();
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "%s: %s\n", program, error.what());
+    return kExitBadInput;
+  }
+  return std::nullopt;
+}
 
 // A count: decimal digits (a leading '+' allowed) with a value from 1 to 2^63 - 1. CLI11's
 // PositiveNumber accepts 2.5 (the conversion to an integer then fails with another message) and

@@ -3,6 +3,7 @@
 
 #include "apps/bench/sim_bench.h"
 #include "apps/bench/train_bench.h"
+#include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
 
 int main(int argc, char** argv) {
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   fullcycle::apps::AddSimBenchCommand(app);
   fullcycle::apps::AddTrainBenchCommand(app);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-bench"))
+    return *code;
   return 0;
 }

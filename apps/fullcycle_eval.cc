@@ -14,7 +14,6 @@
 
 namespace {
 
-constexpr int kExitBadInput = 2;
 constexpr int kExitFailure = 1;
 
 const std::vector<std::string>& EvalColumns() {
@@ -65,7 +64,8 @@ int main(int argc, char** argv) {
       ->default_val(0.0)
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--out", out, "CSV file (default: print the CSV to stdout)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-eval"))
+    return *code;
 
   fullcycle::lib::ExperimentConfig config;
   try {
@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
         fullcycle::lib::ResolveConfigPath(config_name, argv[0]), overrides);
   } catch (const fullcycle::lib::ConfigError& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitBadInput;
+    return fullcycle::apps::kExitBadInput;
   }
   options.success_rule = config.run.success_rule;
   try {

@@ -31,7 +31,8 @@ int main(int argc, char** argv) {
       ->default_val(20)
       ->check(fullcycle::apps::PositiveInteger());
   app.add_flag("--no-plots", no_plots, "Write the curve data and fig4.gp but do not run gnuplot");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-report"))
+    return *code;
   options.out_dir = out;
   options.inputs = inputs;
   options.plots = !no_plots;
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
     }
   } catch (const fullcycle::lib::ReportError& e) {
     std::fprintf(stderr, "fullcycle-report: %s\n", e.what());
-    return 2;
+    return fullcycle::apps::kExitBadInput;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fullcycle-report: %s\n", e.what());
     return 1;

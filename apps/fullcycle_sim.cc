@@ -28,8 +28,8 @@ namespace {
 
 namespace lib = fullcycle::lib;
 
-constexpr int kExitFailure = 1;   // an unexpected error (a bug)
-constexpr int kExitBadInput = 2;  // a bad flag, config, action or file
+constexpr int kExitFailure = 1;        // an unexpected error (a bug)
+using fullcycle::apps::kExitBadInput;  // a bad flag, config, action or file
 
 struct Options {
   std::string config_file;
@@ -152,22 +152,11 @@ int Main(int argc, char** argv) {
       "fullcycle-sim");
   Options options;
   AddOptions(app, options);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& error) {
-    if (error.get_exit_code() == 0) return app.exit(error);  // --help
-    std::cerr << "fullcycle-sim: " << error.what() << " (see --help)\n";
-    return kExitBadInput;
-  }
+  if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-sim")) return *code;
   spdlog::set_default_logger(spdlog::stderr_color_mt("fullcycle-sim"));
   spdlog::set_pattern("%n: %v");
   // A bad FULLCYCLE_POW_KERNEL is bad input, reported before any output is written.
-  try {
-    (void)fullcycle::env::AutoPowPath();
-  } catch (const std::invalid_argument& error) {
-    std::cerr << "fullcycle-sim: " << error.what() << "\n";
-    return kExitBadInput;
-  }
+  if (const auto code = fullcycle::apps::CheckPowKernelVariable("fullcycle-sim")) return *code;
   try {
     Run(options);
   } catch (const lib::ConfigError& error) {

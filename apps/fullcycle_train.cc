@@ -6,13 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
 
 namespace {
 
-constexpr int kExitBadInput = 2;
+using fullcycle::apps::kExitBadInput;
 constexpr int kExitFailure = 1;
 
 }  // namespace
@@ -40,7 +41,8 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Run directory (default: runs/<config name>-<seed>)");
   app.add_flag("--force", force, "Overwrite a finished run in the run directory");
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-train"))
+    return *code;
 
   fullcycle::lib::ExperimentConfig config;
   try {

@@ -26,6 +26,10 @@ add_subdirectory(attacks)
 add_test(NAME libm_floor_test COMMAND fullcycle-libm-floor --steps 20 --trials 1)
 set_tests_properties(libm_floor_test PROPERTIES
   PASS_REGULAR_EXPRESSION "paper road[^\n]* [0-9.]+ +[0-9.]+ +[0-9]+\n.*highway-fast-v0")
+# A bad FULLCYCLE_POW_KERNEL is reported in one line, not as an uncaught exception.
+add_test(NAME libm_floor_bad_kernel_test COMMAND fullcycle-libm-floor --steps 20 --trials 1)
+set_tests_properties(libm_floor_bad_kernel_test PROPERTIES ENVIRONMENT "FULLCYCLE_POW_KERNEL=foo"
+  PASS_REGULAR_EXPRESSION "^fullcycle-libm-floor: FULLCYCLE_POW_KERNEL=foo: expected avx512")
 
 # The shell scripts, end to end on the built binaries (label "scripts"; ctest -L scripts).
 # sweep_test: scripts/sweep.sh on this machine. slurm_sweep_test: sweep.sh --slurm on a one-node

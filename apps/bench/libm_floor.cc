@@ -60,7 +60,9 @@ int main(int argc, char** argv) {
       ->check(fullcycle::apps::PositiveInteger());
   app.add_option("--trials", trials, "Replays per case (median reported)")
       ->check(fullcycle::apps::PositiveInteger());
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-libm-floor"))
+    return *code;
+  if (const auto code = apps::CheckPowKernelVariable("fullcycle-libm-floor")) return *code;
 
   std::printf("%-58s %12s %14s %16s\n", "case", "calls/step", "libm us/step", "ceiling steps/s");
   for (const apps::SimCase& c : apps::SimCases()) {

@@ -55,7 +55,7 @@ TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
   const testing::RunResult zero =
       testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir,
                          {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--episodes", "0"});
-  CHECK(zero.exit_code != 0);
+  CHECK(zero.exit_code == 2);
   CHECK_THAT(zero.err, Contains("--episodes: expected a positive integer, got \"0\""));
 }
 

@@ -44,6 +44,10 @@ TEST_CASE("fullcycle-train rejects bad input with exit code 2 and writes nothing
       {{"--config", "smoke.yaml", "--set", "env.lanes_count=0"}, "env.lanes_count"},
       {{"--config", "smoke.yaml", "--set", "agent.algorithm=ppo"}, "dqn | double_dqn"},
       {{"--config", "no_such_config.yaml"}, "no_such_config.yaml"},
+      {{"--config", "smoke.yaml", "--bogus"},
+       "fullcycle-train: The following argument was not expected: --bogus (see --help)\n"},
+      {{"--config", "smoke.yaml", "--seed", "x"},
+       "fullcycle-train: Could not convert: --seed = x (see --help)\n"},
   };
   for (const Case& c : cases) {
     std::vector<std::string> args = c.args;
