@@ -20,6 +20,9 @@ constexpr int kFastVehiclesCount = 20;
 constexpr double kFastDuration = 30.0;  // [s]
 constexpr double kFastEgoSpacing = 1.5;
 
+// The largest speed magnitude a config may set [m/s] (see Checker::Speed).
+constexpr double kMaxConfigSpeed = 1e6;
+
 // Smallest observation that has a row for the ego and one for a neighbour.
 constexpr int kMinObservedVehicles = 2;
 
@@ -65,6 +68,16 @@ class Checker {
   void NonNegative(std::string_view key, double value) const {
     Finite(key, value);
     if (!(value >= 0.0)) Fail(key, "must be >= 0, got " + Num(value));
+  }
+  // A speed [m/s] within +-kMaxConfigSpeed: then every IDM acceleration is finite. Beyond it
+  // they can overflow to infinities, and highway-env's MOBIL multiplies the followers' changes
+  // of acceleration by POLITENESS = 0, which turns an infinity into NaN and lets a lane change
+  // pass that the model (which drops those zero terms) refuses.
+  void Speed(std::string_view key, double value) const {
+    Finite(key, value);
+    if (!(std::fabs(value) <= kMaxConfigSpeed)) {
+      Fail(key, "must be within +-" + Num(kMaxConfigSpeed) + " m/s, got " + Num(value));
+    }
   }
   // Finite, non-empty and strictly increasing.
   void StrictlyIncreasing(std::string_view key, const double* values, std::size_t count,
@@ -135,16 +148,19 @@ void ValidateRewards(const HighwayConfig& config, const Checker& check) {
 
 void ValidateModifiedConstants(const HighwayConfig& config, const Checker& check) {
   check.Positive("speed_limit", config.speed_limit);
-  check.Finite("ego_initial_speed", config.ego_initial_speed);
+  check.Speed("speed_limit", config.speed_limit);
+  check.Speed("ego_initial_speed", config.ego_initial_speed);
   if (config.ego_target_speeds.empty()) {
     check.Fail("ego_target_speeds", "must list at least one speed");
   }
   check.StrictlyIncreasing("ego_target_speeds", config.ego_target_speeds.data(),
                            config.ego_target_speeds.size(), "each speed above the previous");
+  for (const double speed : config.ego_target_speeds) check.Speed("ego_target_speeds", speed);
   check.Positive("ego_speed_tau", config.ego_speed_tau);
   check.Positive("ego_braking_factor", config.ego_braking_factor);
   if (config.traffic_spawn_speed) {
     check.NonNegative("traffic_spawn_speed", *config.traffic_spawn_speed);
+    check.Speed("traffic_spawn_speed", *config.traffic_spawn_speed);
   }
   check.Finite("spawn_spacing_base", config.spawn_spacing_base);
 }

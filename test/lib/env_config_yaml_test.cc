@@ -242,6 +242,12 @@ TEST_CASE("out-of-range values name the key and the allowed range", "[config]") 
       {"ego_speed_tau: 0", "env.ego_speed_tau: must be > 0, got 0"},
       {"ego_braking_factor: -2", "env.ego_braking_factor: must be > 0, got -2"},
       {"traffic_spawn_speed: -1", "env.traffic_spawn_speed: must be >= 0, got -1"},
+      {"traffic_spawn_speed: 1e150",
+       "env.traffic_spawn_speed: must be within +-1e+06 m/s, got 1e+150"},
+      {"speed_limit: 1.5e6", "env.speed_limit: must be within +-1e+06 m/s, got 1500000"},
+      {"ego_initial_speed: -2e6", "env.ego_initial_speed: must be within +-1e+06 m/s, got -2e+06"},
+      {"ego_target_speeds: [20, 3e6]",
+       "env.ego_target_speeds: must be within +-1e+06 m/s, got 3e+06"},
       {"spawn_spacing_base: .nan", "env.spawn_spacing_base: must be a finite number, got nan"},
       {"reward_function: capped",
        "env.reward_function: unknown value \"capped\"; allowed: highway_env, reference"},
@@ -257,6 +263,8 @@ TEST_CASE("out-of-range values name the key and the allowed range", "[config]") 
   CHECK(ErrorOf("collision_reward: 0.5\nnormalize_reward: false") == "");
   CHECK(ErrorOf("initial_lane_id: 3\nvehicles_count: 0\npolicy_frequency: 15\n"
                 "traffic_spawn_speed: 0\nego_target_speeds: [25]") == "");
+  CHECK(ErrorOf("traffic_spawn_speed: 1e6\nspeed_limit: 1e6\nego_initial_speed: -1e6\n"
+                "ego_target_speeds: [-1e6, 1e6]") == "");
 }
 
 TEST_CASE("the effective config round-trips through YAML text", "[config]") {
