@@ -7,6 +7,7 @@
 #include "lib/compute_setup.h"
 
 int main(int argc, char** argv) {
+  if (const auto code = fullcycle::apps::CheckPowKernelVariable("fullcycle-bench")) return *code;
   fullcycle::lib::ConfigureCompute(argc, argv);
   CLI::App app{
       "FullCycle benchmarks. Run one thread per process; compare ratios, not absolute "

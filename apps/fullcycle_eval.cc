@@ -38,6 +38,7 @@ void WriteMetrics(const std::string& path, const fullcycle::lib::RunMetrics& m) 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto code = fullcycle::apps::CheckPowKernelVariable("fullcycle-eval")) return *code;
   fullcycle::lib::ConfigureCompute(argc, argv);
   CLI::App app{
       "Evaluate a trained agent (a fullcycle-train model.pt or checkpoint) under the config's\n"

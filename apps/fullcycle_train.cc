@@ -19,6 +19,7 @@ constexpr int kExitFailure = 1;
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (const auto code = fullcycle::apps::CheckPowKernelVariable("fullcycle-train")) return *code;
   fullcycle::lib::ConfigureCompute(argc, argv);
   CLI::App app{
       "Train a DQN / Double DQN / Dueling DQN agent on the native highway-v0 and write the\n"

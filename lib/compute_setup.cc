@@ -3,13 +3,10 @@
 
 #include <unistd.h>
 
-#include <cstdio>
 #include <cstdlib>
-#include <stdexcept>
 #include <string_view>
 
 #include "agents/single_thread.h"
-#include "env/certified_pow.h"
 
 namespace fullcycle::lib {
 namespace {
@@ -28,12 +25,6 @@ const char* SelectedOpenBlasCore() {
 
 void ConfigureCompute(int argc, char** argv) {
   (void)argc;
-  try {
-    (void)env::AutoPowPath();  // a bad FULLCYCLE_POW_KERNEL fails here, not in the middle of a run
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "%s: %s\n", argv[0], error.what());
-    std::exit(2);
-  }
   const char* opt_out = std::getenv("FULLCYCLE_NO_KERNEL_SELECT");
   const bool allowed = opt_out == nullptr || std::string_view(opt_out) != "1";
   const char* core = SelectedOpenBlasCore();

@@ -9,8 +9,8 @@ namespace fullcycle::lib {
 // SkylakeX kernels use), this sets OPENBLAS_CORETYPE=SkylakeX and re-executes the program once,
 // because OpenBLAS reads the variable when it loads. A user's own OPENBLAS_CORETYPE is never
 // changed; FULLCYCLE_NO_KERNEL_SELECT=1 turns the selection off. Then it pins LibTorch and
-// OpenBLAS to one thread. It also checks FULLCYCLE_POW_KERNEL (env/certified_pow.h): a bad value
-// ends the program with a message and exit status 2. Call first thing in main().
+// OpenBLAS to one thread. Call first thing in main() (after checking the variables that can
+// make the run bad input, e.g. apps::CheckPowKernelVariable).
 void ConfigureCompute(int argc, char** argv);
 
 // The OPENBLAS_CORETYPE the selection would choose on this CPU ("" for none).

@@ -30,6 +30,9 @@ set_tests_properties(libm_floor_test PROPERTIES
 add_test(NAME libm_floor_bad_kernel_test COMMAND fullcycle-libm-floor --steps 20 --trials 1)
 set_tests_properties(libm_floor_bad_kernel_test PROPERTIES ENVIRONMENT "FULLCYCLE_POW_KERNEL=foo"
   PASS_REGULAR_EXPRESSION "^fullcycle-libm-floor: FULLCYCLE_POW_KERNEL=foo: expected avx512")
+add_test(NAME bench_bad_kernel_test COMMAND fullcycle-bench sim --steps 1 --trials 1)
+set_tests_properties(bench_bad_kernel_test PROPERTIES ENVIRONMENT "FULLCYCLE_POW_KERNEL=foo"
+  PASS_REGULAR_EXPRESSION "^fullcycle-bench: FULLCYCLE_POW_KERNEL=foo: expected avx512")
 
 # The shell scripts, end to end on the built binaries (label "scripts"; ctest -L scripts).
 # sweep_test: scripts/sweep.sh on this machine. slurm_sweep_test: sweep.sh --slurm on a one-node
