@@ -109,26 +109,22 @@ inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
 // 2^-40 |t| (atan's first omitted term, x^7 / 7, against its x^3 / 3; asin: 0.27 2^-40, tan: 0.17
 // 2^-40, sin and cos below 2^-48): one term fewer than to x^7, to shorten the chain of dependent
 // operations, as the 2^-40 margin allows (ours and glibc's errors add up to under 0.45 of it).
-// Where the exact sum lies farther than 2^-40 |t| from every midpoint between doubles, glibc's
-// rounded sum and ours are the same double; elsewhere glibc is called: about 1 in 10,000 calls over
-// this range for sin and asin, 2 for tan and atan, and 3% for cos (whose sum rounds to 1.0, a power
-// of two, for |x| below 2^-26.5). (glibc's documented maximum errors, 0.501 to 0.513 ULP, do not
-// give this bound by themselves: it is the structure of its evaluation.) math_util_test
-// compares 4.5 million of them with glibc.
+// Where base + t (1 - 2^-40) and base + t (1 + 2^-40) round to the same double, so does every
+// sum in between, as rounding is monotonic: ours, the exact one and glibc's (CertainSum). About 1
+// in 10,000 calls over this range fail that test (sin and asin; tan and atan 2) and go to glibc.
+// (glibc's documented maximum errors, 0.501 to 0.513 ULP, do not give this bound by themselves:
+// it is the structure of its evaluation.) math_util_test compares 4.5 million of them with glibc.
 inline constexpr double kSmallAngle = 0x1p-10;
 
 // base + t rounded, into `sum`; whether it is the double glibc's base + t rounds to (above).
-// |t| < |base| 2^-19.
+// t (1 -+ 2^-40) rounded lie strictly on either side of t (their roundings are 2^-53 relative)
+// and beyond the other two t's. Where the sum is a power of two, the test needs no special case.
 [[gnu::always_inline]] inline bool CertainSum(double base, double t, double& sum) {
-  sum = base + t;
-  const double error = t - (sum - base);  // base + t - sum, exactly (Fast2Sum)
-  const std::uint64_t bits = std::bit_cast<std::uint64_t>(sum);
-  constexpr std::uint64_t kExponent = 0x7ff0000000000000;
-  constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
-  // Half an ULP of sum (|sum| >= 2^-28); at a power of two the ULP below is half as wide.
-  const double half_ulp = std::bit_cast<double>((bits & kExponent) - (std::uint64_t{53} << 52));
-  const double margin = std::fabs(t) * 0x1p-40;
-  return std::fabs(error) < half_ulp - margin && (bits & kMantissa) != 0;
+  constexpr double kWiden = 0x1p-40;
+  const double low = base + t * (1 - kWiden);
+  const double high = base + t * (1 + kWiden);
+  sum = low;
+  return low == high;
 }
 
 namespace detail {

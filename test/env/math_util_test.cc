@@ -134,6 +134,54 @@ TEST_CASE("small angles: the series where certain, glibc elsewhere, equal glibc 
   CHECK(uncertain < certain / 1000);
 }
 
+TEST_CASE("small angles: sums that round to a power of two are certified and equal glibc",
+          "[math]") {
+  // Where the rounded sum is a power of two, the ULP below it is half the one above: the
+  // certification must hold there too. Arguments around those whose exact value is 2^-k (sin and
+  // atan from above, tan and asin from below: the inverse function's value at 2^-k, in long
+  // double), and cos's 1.0 below 2^-26.5.
+  double (*volatile sin_fn)(double) = std::sin;
+  double (*volatile cos_fn)(double) = std::cos;
+  double (*volatile tan_fn)(double) = std::tan;
+  double (*volatile atan_fn)(double) = std::atan;
+  double (*volatile asin_fn)(double) = std::asin;
+  struct Case {
+    bool (*series)(double, double&);
+    double (*volatile* glibc)(double);
+    long double (*inverse)(long double);
+  };
+  const Case cases[] = {{SinSeries, &sin_fn, asinl},
+                        {TanSeries, &tan_fn, atanl},
+                        {AtanSeries, &atan_fn, tanl},
+                        {AsinSeries, &asin_fn, sinl}};
+  int mismatches = 0;
+  int powers_of_two = 0;  // about one per function and k (none for atan: its steps skip 2^-k)
+  for (const Case& c : cases) {
+    for (int k = 11; k <= 25; ++k) {
+      const double target = std::ldexp(1.0, -k);
+      auto x = static_cast<double>(c.inverse(target));  // the function's value is ~target
+      for (int step = 0; step < 64; ++step) x = std::nextafter(x, 0.0);
+      for (int step = 0; step < 128; ++step, x = std::nextafter(x, 1.0)) {
+        double value = 0.0;
+        if (!c.series(x, value)) continue;
+        mismatches += !SameBits(value, (*c.glibc)(x));
+        powers_of_two += value == target;
+      }
+    }
+  }
+  CHECK(powers_of_two >= 40);
+  int ones = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const double x = std::exp2(-27.0 + 0.5 * i / 10000);
+    double value = 0.0;
+    if (!CosSeries(x, value)) continue;
+    mismatches += !SameBits(value, cos_fn(x));
+    ones += value == 1.0;
+  }
+  CHECK(mismatches == 0);
+  CHECK(ones > 9900);
+}
+
 TEST_CASE("small angles: each series' t is within 0.45 2^-40 |t| of the exact one", "[math]") {
   // The certification's margin (2^-40 |t|) must cover the series' own error and glibc's (2^-46
   // at most): the truncated series against their Taylor terms to x^11 in long double (64-bit
