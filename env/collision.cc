@@ -164,11 +164,7 @@ void HandleCollision(Vehicle& a, Vehicle& b, double dt) {
 void HandleCollisions(std::vector<Vehicle>& vehicles, const XOrder& x_order, double dt,
                       CollisionScratch& scratch) {
   const int n = static_cast<int>(vehicles.size());
-  double max_speed = 0.0;
-  for (const Vehicle& v : vehicles) {
-    const double speed = std::fabs(v.speed);
-    if (speed > max_speed) max_speed = speed;
-  }
+  const double max_speed = x_order.max_speed;
   // No pair farther apart in x than this can pass the broad phase (with a safety margin for
   // the rounding of the norm).
   const double reach = (kVehicleDiagonal + max_speed * std::fabs(dt)) * (1 + 1e-9) + 1e-9;

@@ -116,7 +116,8 @@ void ApplyMetaAction(Vehicle& ego, int action, const Road& road, const EgoParams
 }
 
 void EgoControl(Vehicle& ego, const EgoParams& params) {
-  ego.steering = Clip(SteeringControl(ego, ego.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
+  // act's clip of the steering to +-pi/3 repeats steering_control's own: Clip is idempotent.
+  ego.steering = SteeringControl(ego, ego.target_lane);
   double acceleration = params.kp_a * (ego.target_speed - ego.speed);
   if (params.braking_factor != 1.0 && acceleration < 0) acceleration *= params.braking_factor;
   ego.acceleration = acceleration;

@@ -129,9 +129,8 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   // writes (its steering and acceleration) and the ego's control reads nothing traffic decides:
   // it runs last, next to the ego's step (measured about 1% faster).
   ActTraffic(vehicles, road_, lane_index_, traffic_);
-  for (Vehicle& v : vehicles) {
-    if (v.kind == VehicleKind::kEgo) EgoControl(v, ego_params_);
-  }
+  // The road's one ego is its first vehicle (SpawnVehicles puts it there, RemoveVehicle keeps it).
+  if (vehicles.front().kind == VehicleKind::kEgo) EgoControl(vehicles.front(), ego_params_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
   const double dt = 1.0 / config_.simulation_frequency;
   for (Vehicle& v : vehicles) {

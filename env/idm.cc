@@ -168,7 +168,8 @@ namespace {
   const double own_acceleration =
       IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
   ChangeLanePolicy(vehicles, self, free_acceleration, own_acceleration, road, lanes);
-  me.steering = Clip(SteeringControl(me, me.target_lane), -kMaxSteeringAngle, kMaxSteeringAngle);
+  // act's clip of the steering to +-pi/3 repeats steering_control's own: Clip is idempotent.
+  me.steering = SteeringControl(me, me.target_lane);
   double acceleration = own_acceleration;
   if (me.lane != me.target_lane) {
     const Neighbours target = lanes.Find(vehicles, self, me.target_lane);

@@ -103,7 +103,7 @@ inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
 // cos: 1 - x^2 (1/2 - ...) from its table's entry for 0, which serves |x| < 2^-8), and rounds the
 // sum once (glibc 2.36 source; below about 2^-26 its sin, tan and atan return x, which the sum
 // then rounds to as well). Such a t is within a few units in its last place of the exact sin x - x
-// (etc.), about 2^-51 |t| (asin's 2^-46: its leading coefficient is a fitted one, not 1/6; an
+// (etc.), about 2^-51 |t| (asin's 1.1 2^-46: its leading coefficient is a fitted one, not 1/6; an
 // independent review re-derived these bounds from glibc's formulas). Here t comes from the Taylor
 // series to x^5 (cos: x^4), rounded within 2^-51 |t| and truncated within 3/7 x^4 |t| < 0.43
 // 2^-40 |t| (atan's first omitted term, x^7 / 7, against its x^3 / 3; asin: 0.27 2^-40, tan: 0.17

@@ -1,6 +1,8 @@
 // Lane-bucketed neighbour search equivalent to highway-env's linear scan over road.vehicles.
 #include "env/neighbours.h"
 
+#include <cmath>
+
 #include "env/road.h"
 
 namespace fullcycle::env {
@@ -14,7 +16,14 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
   }
   std::vector<double>& xs = order.x;
   xs.resize(n);
-  for (std::size_t k = 0; k < n; ++k) xs[k] = vehicles[static_cast<std::size_t>(index[k])].x;
+  double max_speed = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const Vehicle& v = vehicles[static_cast<std::size_t>(index[k])];
+    xs[k] = v.x;
+    const double speed = std::fabs(v.speed);
+    max_speed = speed > max_speed ? speed : max_speed;
+  }
+  order.max_speed = max_speed;
   bool ties = false;
   for (std::size_t k = 1; k < n; ++k) {
     const double x = xs[k];

@@ -18,14 +18,15 @@ struct Neighbours {
 // The vehicles in x order: their indices sorted by (x, road index), and their x's in that order.
 struct XOrder {
   std::vector<int> index;
-  std::vector<double> x;  // x[k] = vehicles[index[k]].x
-  bool has_ties = false;  // two vehicles share an x
+  std::vector<double> x;   // x[k] = vehicles[index[k]].x
+  bool has_ties = false;   // two vehicles share an x
+  double max_speed = 0.0;  // the largest |speed| (the collision sweep's reach; a NaN is skipped)
 };
 
 // Sorts `order` for the vehicles' current positions, starting from its previous order (reset to
 // 0..n-1 when the vehicle count changed). Insertion sort: the order barely changes between
 // calls, and an already sorted order costs one comparison per vehicle. Also tells whether two
-// vehicles share an x.
+// vehicles share an x, and their largest |speed|.
 void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order);
 
 class LaneIndex {

@@ -183,7 +183,7 @@ TEST_CASE("small angles: sums that round to a power of two are certified and equ
 }
 
 TEST_CASE("small angles: each series' t is within 0.45 2^-40 |t| of the exact one", "[math]") {
-  // The certification's margin (2^-40 |t|) must cover the series' own error and glibc's (2^-46
+  // The certification's margin (2^-40 |t|) must cover the series' own error and glibc's (1.1 2^-46
   // at most): the truncated series against their Taylor terms to x^11 in long double (64-bit
   // significand; the terms omitted there are below 2^-70 |t| for |x| < 2^-10).
   using Term = double (*)(double);
