@@ -128,15 +128,12 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   // The ego acts first in road order, but no traffic decision reads what the ego's control
   // writes (its steering and acceleration) and the ego's control reads nothing traffic decides:
   // it runs last, next to the ego's step (measured about 1% faster).
-  ActTraffic(vehicles, road_, lane_index_, traffic_);
+  const double dt = 1.0 / config_.simulation_frequency;
+  ActTraffic(vehicles, road_, lane_index_, dt, traffic_);
   // The road's one ego is its first vehicle (SpawnVehicles puts it there, RemoveVehicle keeps it).
   if (vehicles.front().kind == VehicleKind::kEgo) EgoControl(vehicles.front(), ego_params_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
-  const double dt = 1.0 / config_.simulation_frequency;
-  for (Vehicle& v : vehicles) {
-    if (v.kind == VehicleKind::kIdm) v.timer += dt;
-    KinematicStep(v, dt, road_, lanes_current_);
-  }
+  for (Vehicle& v : vehicles) KinematicStep(v, dt, road_, lanes_current_);
   lanes_current_ = true;
   SortByX(vehicles, x_order_);
   x_order_current_ = true;

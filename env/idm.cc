@@ -181,7 +181,7 @@ namespace {
 
 }  // namespace
 
-void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes,
+void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes, double dt,
                 TrafficScratch& scratch) {
   // The free-road terms' powers first, in one batch: acting changes no speed, target speed or
   // exponent.
@@ -204,6 +204,8 @@ void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneInde
       const double power =
           PowFromCertified(scratch.ratio_power[k], scratch.speed_ratio[k], scratch.delta[k]);
       IdmAct(vehicles, i, power, road, lanes);
+      // IDMVehicle.step's timer += dt (crashed or not), here: no decision reads another's timer.
+      vehicles[k].timer += dt;
     }
   }
 }

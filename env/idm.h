@@ -39,8 +39,8 @@ struct TrafficScratch {
 };
 
 // IDMVehicle.act (lane-change decision, steering and acceleration) for every IDM vehicle, in road
-// order.
-void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes,
+// order, and the lane-change timer's advance by the frame's `dt` of IDMVehicle.step.
+void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes, double dt,
                 TrafficScratch& scratch);
 
 }  // namespace fullcycle::env
