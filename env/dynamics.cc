@@ -15,15 +15,22 @@ constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bic
 // Whether x lies where ClosestLane's longitudinal terms max(x - L, 0) and max(-x, 0) are both +0.
 bool WithinLaneSpan(double x) { return 0.0 <= x && x <= kLaneLength; }
 
+// Within 1 m of `lane`'s centre (|r| < 1).
+bool NearCentre(double y, int lane) {
+  const double lateral = Road::Lateral(y, lane);
+  return lateral > -1.0 && lateral < 1.0;
+}
+
 // The closest lane after a step, where it may have changed. Within 1 m of its lane's centre
 // (e.g. settling after a lane change) and within the lanes' span, the lane's |r| is below 1 and
 // every other lane's above 3, and the rest of distance_with_heading (the angle term, at most pi
-// for a finite heading) is the same for every lane: the lane is still the closest.
-void UpdateLane(Vehicle& vehicle, const Road& road) {
-  const double lateral = Road::Lateral(vehicle.y, vehicle.lane);
-  const bool near_centre = lateral > -1.0 && lateral < 1.0 && std::isfinite(vehicle.heading) &&
+// for a finite heading) is the same for every lane: the lane is still the closest. Returns
+// whether it was kept so.
+bool UpdateLane(Vehicle& vehicle, const Road& road) {
+  const bool near_centre = NearCentre(vehicle.y, vehicle.lane) && std::isfinite(vehicle.heading) &&
                            WithinLaneSpan(vehicle.x);
   if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+  return near_centre;
 }
 
 // KinematicStep's general step below for an aligned vehicle (heading and steering signed zeros,
@@ -32,17 +39,19 @@ void UpdateLane(Vehicle& vehicle, const Road& road) {
 // fields is the general step's, in its order. The products with zeros are zeros, so y and the
 // heading compare equal to before (cos_h and sin_h stay), and the lane can only change where the
 // general step would search for it.
-void AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
+bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
   const double x_before = vehicle.x;
   const double beta = 0.5 * vehicle.steering;
   const double course = vehicle.heading + beta;
   vehicle.x += (vehicle.speed * 1.0) * dt;
   vehicle.y += (vehicle.speed * course) * dt;
-  vehicle.heading += ((vehicle.speed * beta) / kHalfLength) * dt;
+  // (speed * beta) / L/2 is a signed zero (beta is), which * (1 / L/2) gives as well.
+  vehicle.heading += ((vehicle.speed * beta) * (1 / kHalfLength)) * dt;
   vehicle.speed += vehicle.acceleration * dt;
-  if (!(lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x))) {
-    UpdateLane(vehicle, road);
-  }
+  const bool same_lane_rows =
+      lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
+  if (!same_lane_rows) UpdateLane(vehicle, road);
+  return same_lane_rows;
 }
 
 }  // namespace
@@ -123,8 +132,8 @@ void EgoControl(Vehicle& ego, const EgoParams& params) {
   ego.acceleration = acceleration;
 }
 
-void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
-  if (vehicle.kind == VehicleKind::kStatic) return;  // obstacles never move
+bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
+  if (vehicle.kind == VehicleKind::kStatic) return true;  // obstacles never move
   // clip_actions
   if (vehicle.crashed) {
     vehicle.steering = 0.0;
@@ -138,8 +147,7 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
 
   if (vehicle.steering == 0.0 && vehicle.heading == 0.0 && !vehicle.has_impact &&
       std::isfinite(vehicle.speed)) {
-    AlignedStep(vehicle, dt, road, lane_is_current);
-    return;
+    return AlignedStep(vehicle, dt, road, lane_is_current);
   }
   const double x_before = vehicle.x;
   const double y_before = vehicle.y;
@@ -166,7 +174,11 @@ void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
   // distance is the same as before the step, so is their argmin.
   const bool same_distances = vehicle.y == y_before && vehicle.heading == heading_before &&
                               WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
-  if (!(lane_is_current && same_distances)) UpdateLane(vehicle, road);
+  if (lane_is_current && same_distances) return true;
+  // Near the centre of the same lane before and after, within the span: in its own lane's row
+  // only, both times (LaneIndex::Build).
+  const bool near_before = NearCentre(y_before, vehicle.lane) && WithinLaneSpan(x_before);
+  return UpdateLane(vehicle, road) && near_before;
 }
 
 }  // namespace fullcycle::env

@@ -45,7 +45,9 @@ void EgoControl(Vehicle& ego, const EgoParams& params);
 
 // Vehicle.step(dt): action clipping, bicycle kinematics, pending impact, lane update.
 // `lane_is_current`: vehicle.lane is the closest lane of the position before the step (then the
-// lane search is skipped where its result cannot change).
-void KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current);
+// lane search is skipped where its result cannot change). Returns true only where the lanes whose
+// rows LaneIndex::Build puts the vehicle in, and its own lane, are certainly those of before the
+// step (false where they may have changed).
+bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current);
 
 }  // namespace fullcycle::env

@@ -113,6 +113,7 @@ ResetResult HighwayEnv::Reset(std::optional<std::uint64_t> seed) {
   SpawnVehicles();
   lanes_current_ = true;
   x_order_current_ = false;
+  lane_index_current_ = false;
   ResetResult result;
   result.obs = Observe();
   result.info = MakeInfo(-1);
@@ -124,7 +125,7 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   if (first_frame) ApplyMetaAction(vehicles.front(), action, road_, ego_params_);
   // Road.act: every vehicle decides in road order; positions do not change meanwhile.
   if (!x_order_current_) SortByX(vehicles, x_order_);
-  lane_index_.Build(vehicles, x_order_, road_.lanes_count);
+  if (!lane_index_current_) lane_index_.Build(vehicles, x_order_, road_.lanes_count);
   // The ego acts first in road order, but no traffic decision reads what the ego's control
   // writes (its steering and acceleration) and the ego's control reads nothing traffic decides:
   // it runs last, next to the ego's step (measured about 1% faster).
@@ -133,10 +134,14 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   // The road's one ego is its first vehicle (SpawnVehicles puts it there, RemoveVehicle keeps it).
   if (vehicles.front().kind == VehicleKind::kEgo) EgoControl(vehicles.front(), ego_params_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
-  for (Vehicle& v : vehicles) KinematicStep(v, dt, road_, lanes_current_);
+  bool same_lane_rows = true;
+  for (Vehicle& v : vehicles) same_lane_rows &= KinematicStep(v, dt, road_, lanes_current_);
   lanes_current_ = true;
   SortByX(vehicles, x_order_);
   x_order_current_ = true;
+  // The rows keep their members and order (the neighbour search reads x off the vehicles); equal
+  // x's, rare, get Build's tie flags anew.
+  lane_index_current_ = same_lane_rows && !x_order_.moved && !x_order_.has_ties;
   HandleCollisions(vehicles, x_order_, dt, collisions_);
   ++state_.sim_steps;
 }
@@ -236,6 +241,7 @@ void HighwayEnv::AddStaticVehicle(double x, int lane) {
   v.lane = v.target_lane = lane;
   state_.vehicles.push_back(v);
   x_order_current_ = false;
+  lane_index_current_ = false;
 }
 
 void HighwayEnv::RemoveVehicle(std::size_t index) {
@@ -244,6 +250,7 @@ void HighwayEnv::RemoveVehicle(std::size_t index) {
   }
   state_.vehicles.erase(state_.vehicles.begin() + static_cast<std::ptrdiff_t>(index));
   x_order_current_ = false;
+  lane_index_current_ = false;
 }
 
 }  // namespace fullcycle::env

@@ -44,6 +44,7 @@ class HighwayEnv : public Env {
     state_ = state;
     lanes_current_ = false;
     x_order_current_ = false;
+    lane_index_current_ = false;
   }
 
   const Vehicle& ego() const { return state_.vehicles.front(); }
@@ -81,7 +82,11 @@ class HighwayEnv : public Env {
   // x_order_ is sorted for the current vehicles and positions: true from the collision pass
   // (nothing moves after it) until a reset, set_state or a change of the vehicle list.
   bool x_order_current_ = false;
-  LaneIndex lane_index_;         // per-frame scratch of the neighbour search
+  LaneIndex lane_index_;  // the neighbour search's lane rows
+  // lane_index_ holds the rows of the current vehicles, positions and lanes: true from a frame's
+  // end where no vehicle's rows and no x order changed (KinematicStep, SortByX tell), until a
+  // reset, set_state or a change of the vehicle list.
+  bool lane_index_current_ = false;
   TrafficScratch traffic_;       // per-frame scratch of the traffic decisions
   CollisionScratch collisions_;  // per-frame scratch of the collision pass
 };

@@ -10,9 +10,11 @@ namespace fullcycle::env {
 void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
   const std::size_t n = vehicles.size();
   std::vector<int>& index = order.index;
+  bool moved = false;
   if (index.size() != n) {
     index.resize(n);
     for (std::size_t i = 0; i < n; ++i) index[i] = static_cast<int>(i);
+    moved = true;
   }
   std::vector<double>& xs = order.x;
   xs.resize(n);
@@ -29,6 +31,7 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
     const double x = xs[k];
     if (x > xs[k - 1]) continue;  // in place, and no tie with the sorted part before it
     const int moving = index[k];
+    moved = true;
     std::size_t m = k;
     while (m > 0 && (x < xs[m - 1] || (x == xs[m - 1] && moving < index[m - 1]))) {
       index[m] = index[m - 1];
@@ -42,6 +45,7 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
     ties = ties || (m > 0 && xs[m - 1] == x) || (m < k && xs[m + 1] == x);
   }
   order.has_ties = ties;
+  order.moved = moved;
 }
 
 void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_order,

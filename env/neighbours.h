@@ -20,13 +20,14 @@ struct XOrder {
   std::vector<int> index;
   std::vector<double> x;   // x[k] = vehicles[index[k]].x
   bool has_ties = false;   // two vehicles share an x
+  bool moved = false;      // the last SortByX changed the order (or started it anew)
   double max_speed = 0.0;  // the largest |speed| (the collision sweep's reach; a NaN is skipped)
 };
 
 // Sorts `order` for the vehicles' current positions, starting from its previous order (reset to
 // 0..n-1 when the vehicle count changed). Insertion sort: the order barely changes between
 // calls, and an already sorted order costs one comparison per vehicle. Also tells whether two
-// vehicles share an x, and their largest |speed|.
+// vehicles share an x, their largest |speed|, and whether the order changed.
 void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order);
 
 class LaneIndex {

@@ -164,5 +164,70 @@ TEST_CASE("a kinematic step leaves the vehicle on the closest lane", "[env][neig
   CHECK(near_centre > 50000);
 }
 
+TEST_CASE("where every kinematic step keeps its lane rows and no order changes, the index holds",
+          "[env][neighbours]") {
+  // HighwayEnv keeps its lane index across a frame when every KinematicStep returns true and
+  // SortByX moved nothing (and saw no equal x's): the kept rows must answer every query as rows
+  // built anew for the stepped vehicles do.
+  NumpyRng rng(37);
+  LaneIndex kept;
+  LaneIndex rebuilt;
+  XOrder order;
+  int reused = 0;
+  int kept_rows_steps = 0;
+  for (int scene = 0; scene < 60000; ++scene) {
+    const int lanes_count = 1 + static_cast<int>(rng.Integers(5));
+    Road road;
+    road.lanes_count = lanes_count;
+    std::vector<Vehicle> vehicles = RandomScene(rng, lanes_count);
+    for (Vehicle& v : vehicles) {
+      // Spread out in x (so that a step rarely reorders them), near the lanes' span ends at
+      // times; most aligned, some settling, a few turning, an impact now and then.
+      v.x = rng.Integers(20) == 0 ? rng.Uniform(-10.0, 10.0) + (rng.Integers(2) ? kLaneLength : 0.0)
+                                  : v.x * 40.0;
+      const double headings[] = {0.0, 0.0, 0.0, 1e-13, -1e-9, rng.Uniform(-0.3, 0.3)};
+      v.heading = headings[rng.Integers(std::size(headings))];
+      v.cos_h = std::cos(v.heading);
+      v.sin_h = std::sin(v.heading);
+      v.steering = rng.Integers(3) == 0 ? rng.Uniform(-1e-6, 1e-6) : 0.0;
+      if (rng.Integers(10) == 0) v.steering = rng.Uniform(-0.5, 0.5);
+      v.speed = rng.Uniform(0.0, 35.0);
+      if (rng.Integers(50) == 0) {
+        v.has_impact = true;
+        v.impact_x = rng.Uniform(-0.5, 0.5);
+        v.impact_y = rng.Uniform(-3.0, 3.0);
+      }
+    }
+    order.index.clear();
+    SortByX(vehicles, order);
+    kept.Build(vehicles, order, lanes_count);
+    bool same_rows = true;
+    const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0;
+    for (Vehicle& v : vehicles) {
+      const bool step_keeps = KinematicStep(v, dt, road, true);
+      kept_rows_steps += step_keeps;
+      same_rows = same_rows && step_keeps;
+    }
+    SortByX(vehicles, order);
+    if (!same_rows || order.moved || order.has_ties) continue;
+    ++reused;
+    rebuilt.Build(vehicles, order, lanes_count);
+    for (int self = 0; self < static_cast<int>(vehicles.size()); ++self) {
+      for (int lane = 0; lane < lanes_count; ++lane) {
+        const Neighbours want = rebuilt.Find(vehicles, self, lane);
+        const Neighbours got = kept.Find(vehicles, self, lane);
+        REQUIRE(got.front == want.front);
+        REQUIRE(got.rear == want.rear);
+      }
+      const Neighbours want = rebuilt.FindOnOwnLane(vehicles, self);
+      const Neighbours got = kept.FindOnOwnLane(vehicles, self);
+      REQUIRE(got.front == want.front);
+      REQUIRE(got.rear == want.rear);
+    }
+  }
+  CHECK(reused > 1000);             // scenes where the rows were kept
+  CHECK(kept_rows_steps > 300000);  // steps that kept their rows
+}
+
 }  // namespace
 }  // namespace fullcycle::env
