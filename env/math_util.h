@@ -123,7 +123,7 @@ inline constexpr double kSmallAngle = 0x1p-10;
   constexpr double kWiden = 0x1p-40;
   const double low = base + t * (1 - kWiden);
   const double high = base + t * (1 + kWiden);
-  sum = low;
+  sum = base + t;  // between the two (not `low`: one multiplication fewer on the chain)
   return low == high;
 }
 
