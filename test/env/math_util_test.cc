@@ -18,6 +18,13 @@ bool SameBits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
+// glibc through pointers, so that no sin and cos pair is fused into a sincos call here.
+double (*volatile sin_fn)(double) = std::sin;
+double (*volatile cos_fn)(double) = std::cos;
+double (*volatile tan_fn)(double) = std::tan;
+double (*volatile atan_fn)(double) = std::atan;
+double (*volatile asin_fn)(double) = std::asin;
+
 TEST_CASE("Pow2 equals glibc pow(x, 2.0) bit for bit", "[math]") {
   // This file is compiled with -fno-builtin-pow, so std::pow below is glibc's.
   NumpyRng rng(42);
@@ -84,12 +91,6 @@ TEST_CASE("Pow2's integer test of the square's rounding error equals the exact e
 
 TEST_CASE("small angles: the series where certain, glibc elsewhere, equal glibc bit for bit",
           "[math]") {
-  // glibc through pointers, so that no sin and cos pair is fused into a sincos call here.
-  double (*volatile sin_fn)(double) = std::sin;
-  double (*volatile cos_fn)(double) = std::cos;
-  double (*volatile tan_fn)(double) = std::tan;
-  double (*volatile atan_fn)(double) = std::atan;
-  double (*volatile asin_fn)(double) = std::asin;
   NumpyRng rng(11);
   constexpr int kSamples = 1000000;
   int mismatches = 0;
@@ -140,11 +141,6 @@ TEST_CASE("small angles: sums that round to a power of two are certified and equ
   // certification must hold there too. Arguments around those whose exact value is 2^-k (sin and
   // atan from above, tan and asin from below: the inverse function's value at 2^-k, in long
   // double), and cos's 1.0 below 2^-26.5.
-  double (*volatile sin_fn)(double) = std::sin;
-  double (*volatile cos_fn)(double) = std::cos;
-  double (*volatile tan_fn)(double) = std::tan;
-  double (*volatile atan_fn)(double) = std::atan;
-  double (*volatile asin_fn)(double) = std::asin;
   struct Case {
     bool (*series)(double, double&);
     double (*volatile* glibc)(double);
