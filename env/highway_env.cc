@@ -139,8 +139,9 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   lanes_current_ = true;
   SortByX(vehicles, x_order_);
   x_order_current_ = true;
-  // The rows keep their members and order (the neighbour search reads x off the vehicles); equal
-  // x's, rare, get Build's tie flags anew.
+  // The rows keep their members and order (the neighbour search reads x off the vehicles). With
+  // equal x's, rare, Build runs again for its tie flags (a flag left set from an earlier tie only
+  // sends Find the careful way, same result).
   lane_index_current_ = same_lane_rows && !x_order_.moved && !x_order_.has_ties;
   HandleCollisions(vehicles, x_order_, dt, collisions_);
   ++state_.sim_steps;
