@@ -50,7 +50,10 @@ Vehicle ReferenceStep(Vehicle v, double dt, const Road& road) {
   return v;
 }
 
+// The same double, signed zeros told apart; any two NaNs count as the same (their sign and
+// payload depend on the compiler's operand order, and highway-env's output cannot show them).
 bool SameBits(double a, double b) {
+  if (std::isnan(a) || std::isnan(b)) return std::isnan(a) && std::isnan(b);
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
