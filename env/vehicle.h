@@ -22,7 +22,7 @@ inline constexpr double kMinSpeed = -40.0;                     // [m/s]
 
 // One vehicle. Fields the kind does not use keep their defaults. The doubles first, then the
 // ints and the flags: 128 bytes, aligned to two cache lines (measured +1.5% on each
-// fullcycle-bench case against the 144 bytes of the declaration order by kind of field).
+// fullcycle-bench case against the earlier order, 144 bytes and unaligned).
 struct alignas(64) Vehicle {
   double x = 0.0;             // [m] longitudinal world position
   double y = 0.0;             // [m] lateral world position (grows towards higher lane ids)
