@@ -212,4 +212,19 @@ void CertifiedPow(const double* x, const double* y, double* out, int n, PowPath 
   for (int i = 0; i < CertifiedPowSize(n); ++i) out[i] = kUndecided;
 }
 
+void CertifiedSquares(const double* x, double* out, int n, PowPath path) {
+  switch (Resolve(path)) {
+    case PowPath::kAvx512:
+      avx512::SquareKernel(x, out, CertifiedPowSize(n));
+      return;
+    case PowPath::kAvx2:
+      avx2::SquareKernel(x, out, CertifiedPowSize(n));
+      return;
+    case PowPath::kAuto:
+    case PowPath::kNone:
+      break;
+  }
+  for (int i = 0; i < CertifiedPowSize(n); ++i) out[i] = Pow2(x[i]);
+}
+
 }  // namespace fullcycle::env

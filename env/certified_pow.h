@@ -46,6 +46,17 @@ inline double PowFromCertified(double certified, double x, double y) {
   return std::isnan(certified) ? Pow(x, y) : certified;
 }
 
+// out[i] = std::pow(x[i], 2.0), bit for bit, where Pow2's test decides it (about 96% of the
+// arguments with 2^-20 <= |x| < 2^20), NaN where it does not: finish with SquareFromCertified.
+// The kernels apply Pow2's test to a vector at a time; the path without one calls Pow2 (which
+// decides every element). Sizes and paths as for CertifiedPow.
+void CertifiedSquares(const double* x, double* out, int n, PowPath path = PowPath::kAuto);
+
+// std::pow(x, 2.0) given CertifiedSquares' out for it (NaN: glibc's pow is called).
+inline double SquareFromCertified(double certified, double x) {
+  return std::isnan(certified) ? CallLibm(LibmFunction::kPow, x, 2.0) : certified;
+}
+
 namespace detail {
 
 // The kernel's tables, exposed for certified_pow_test (which checks them in quad precision).

@@ -98,3 +98,24 @@ void Kernel(const double* x, const double* y, double* out, int n) {
     std::memcpy(out + i, &result, sizeof result);
   }
 }
+
+// SquareKernel(x, out, n) sets out[i] to glibc's pow(x[i], 2.0) where Pow2's test (math_util.h)
+// decides it, x[i] * x[i], and elsewhere to NaN: the same operations as Pow2's, lane by lane.
+void SquareKernel(const double* x, double* out, int n) {
+  for (int i = 0; i < n; i += kWidth) {
+    Vec xi;
+    std::memcpy(&xi, x + i, sizeof xi);
+    const Vec p = xi * xi;
+    const Bits p_bits = (Bits)p;
+    const Bits exponent = (p_bits >> 52) & 0x7ff;
+    const Bits m = ((Bits)xi & detail::kSignificandBits) | (detail::kSignificandBits + 1);
+    const Bits shift = (Bits)(12 + (m >= detail::kSquareWide));  // 11 where m * m >= 2^105
+    const Bits fraction = (m * m) << shift;
+    const auto decided = (exponent >= detail::kSquareMinExponent) &
+                         (exponent <= detail::kSquareMaxExponent) &
+                         ((p_bits & detail::kSignificandBits) != 0) &
+                         ((fraction <= detail::kSquareBelow) | (fraction >= detail::kSquareAbove));
+    const Vec result = decided ? p : Splat(kUndecided);
+    std::memcpy(out + i, &result, sizeof result);
+  }
+}

@@ -38,10 +38,15 @@ double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit)
   return FreeTerm(Pow(SpeedRatio(ego, speed_limit), delta));
 }
 
+// IDM's ratio d* / d of the desired gap to the gap for a front vehicle.
+[[gnu::always_inline]] inline double GapRatio(const Vehicle& ego, const Vehicle& front) {
+  const double d = front.x - ego.x;
+  return DesiredGap(ego, front) / NotZero(d);
+}
+
 // The interaction term a (d* / d)^2 that IDM subtracts for a front vehicle.
 [[gnu::always_inline]] inline double InteractionTerm(const Vehicle& ego, const Vehicle& front) {
-  const double d = front.x - ego.x;
-  return kIdmComfortAccMax * Pow2(DesiredGap(ego, front) / NotZero(d));
+  return kIdmComfortAccMax * Pow2(GapRatio(ego, front));
 }
 
 // IdmAcceleration(&ego, front, ...) given its free-road term (one pow for all fronts). Inlined:
@@ -155,18 +160,17 @@ double IdmAcceleration(const Vehicle* ego, const Vehicle* front, double delta, d
 namespace {
 
 // IDMVehicle.act for vehicles[self]: lane-change decision, steering and acceleration, given
-// (v / v0)^delta of its free-road term.
+// (v / v0)^delta of its free-road term and the interaction term behind its own lane's front
+// vehicle (0 without one: free - 0 is free, -0 and NaN included).
 [[gnu::always_inline]] inline void IdmAct(std::vector<Vehicle>& vehicles, int self,
-                                          double ratio_power, const Road& road,
-                                          const LaneIndex& lanes) {
+                                          double ratio_power, double own_interaction,
+                                          const Road& road, const LaneIndex& lanes) {
   Vehicle& me = vehicles[static_cast<std::size_t>(self)];
   if (me.crashed) return;
   // Every acceleration of this vehicle in this decision shares one free-road term, and the one
   // behind its own front vehicle is needed twice (the lane change policy changes neither).
   const double free_acceleration = FreeTerm(ratio_power);
-  const Neighbours own = lanes.FindOnOwnLane(vehicles, self);
-  const double own_acceleration =
-      IdmAccelerationFrom(free_acceleration, me, At(vehicles, own.front));
+  const double own_acceleration = free_acceleration - own_interaction;
   ChangeLanePolicy(vehicles, self, free_acceleration, own_acceleration, road, lanes);
   // act's clip of the steering to +-pi/3 repeats steering_control's own: Clip is idempotent.
   me.steering = SteeringControl(me, me.target_lane);
@@ -183,27 +187,49 @@ namespace {
 
 void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneIndex& lanes, double dt,
                 TrafficScratch& scratch) {
-  // The free-road terms' powers first, in one batch: acting changes no speed, target speed or
-  // exponent.
+  // Two batches first (acting changes no position, speed, heading, lane, target speed or
+  // exponent): the free-road terms' powers, and the squares of the IDM ratios d* / d behind each
+  // vehicle's front vehicle on its own lane (Pow2's test, vectorised: inline, its checks cost
+  // about 8% of the paper road's time, and a late mispredicted branch where it fails).
   const std::size_t count = vehicles.size();
   const auto size = static_cast<std::size_t>(CertifiedPowSize(static_cast<int>(count)));
+  constexpr double kUnusedRatio = 1.5;  // no front, or not acting: decided (2.25), not read
   scratch.speed_ratio.resize(size, 1.0);
   scratch.delta.resize(size, 1.0);
   scratch.ratio_power.resize(size);
+  scratch.own_front.resize(size);
+  scratch.gap_ratio.resize(size, kUnusedRatio);
+  scratch.gap_ratio_square.resize(size);
   for (std::size_t i = 0; i < count; ++i) {
     const Vehicle& v = vehicles[i];
     const bool acts = v.kind == VehicleKind::kIdm && !v.crashed;
     scratch.speed_ratio[i] = acts ? SpeedRatio(v, road.speed_limit) : 1.0;
     scratch.delta[i] = v.delta;
+    const int front = acts ? lanes.FindOnOwnLane(vehicles, static_cast<int>(i)).front : kNoVehicle;
+    scratch.own_front[i] = front;
+    scratch.gap_ratio[i] =
+        front == kNoVehicle ? kUnusedRatio : GapRatio(v, vehicles[static_cast<std::size_t>(front)]);
   }
   const int n = static_cast<int>(count);
   CertifiedPow(scratch.speed_ratio.data(), scratch.delta.data(), scratch.ratio_power.data(), n);
+  CertifiedSquares(scratch.gap_ratio.data(), scratch.gap_ratio_square.data(), n);
+  // glibc's pow for what the batches leave undecided, here rather than in the decisions, where
+  // its test would wait for them.
+  for (std::size_t i = 0; i < count; ++i) {
+    double& square = scratch.gap_ratio_square[i];
+    square = SquareFromCertified(square, scratch.gap_ratio[i]);
+    double& power = scratch.ratio_power[i];
+    power = PowFromCertified(power, scratch.speed_ratio[i], scratch.delta[i]);
+  }
   for (int i = 0; i < n; ++i) {
     const auto k = static_cast<std::size_t>(i);
     if (vehicles[k].kind == VehicleKind::kIdm) {
-      const double power =
-          PowFromCertified(scratch.ratio_power[k], scratch.speed_ratio[k], scratch.delta[k]);
-      IdmAct(vehicles, i, power, road, lanes);
+      const double power = scratch.ratio_power[k];
+      // InteractionTerm's value; none (the acceleration is the free-road term) without a front.
+      const double own_interaction = scratch.own_front[k] == kNoVehicle
+                                         ? 0.0
+                                         : kIdmComfortAccMax * scratch.gap_ratio_square[k];
+      IdmAct(vehicles, i, power, own_interaction, road, lanes);
       // IDMVehicle.step's timer += dt (crashed or not), here: no decision reads another's timer.
       vehicles[k].timer += dt;
     }

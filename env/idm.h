@@ -36,6 +36,9 @@ struct TrafficScratch {
   std::vector<double> speed_ratio;  // per vehicle: v / v0 of its free-road term (1: not acting)
   std::vector<double> delta;        // per vehicle: its IDM exponent
   std::vector<double> ratio_power;  // (v / v0)^delta, for all vehicles at once
+  std::vector<int> own_front;       // per vehicle: its front vehicle on its own lane (or none)
+  std::vector<double> gap_ratio;    // per vehicle: IDM's d* / d behind that front (1.5: none)
+  std::vector<double> gap_ratio_square;  // glibc's pow(gap_ratio, 2), for all vehicles at once
 };
 
 // IDMVehicle.act (lane-change decision, steering and acceleration) for every IDM vehicle, in road

@@ -222,6 +222,17 @@ inline void SinCos(double x, double& sin_x, double& cos_x) {
 
 namespace detail {
 
+// Pow2's test (and CertifiedSquares' vector one, which applies it lane by lane): x * x is
+// glibc's pow(x, 2.0) where its biased exponent is within these bounds (p in [2^-40, 2^41)), its
+// stored significand bits are not all zero (no power of two), and SquareNearRounding holds.
+inline constexpr std::uint64_t kSquareMinExponent = 1023 - 40;
+inline constexpr std::uint64_t kSquareMaxExponent = 1023 + 40;
+inline constexpr std::uint64_t kSignificandBits = (std::uint64_t{1} << 52) - 1;
+// ceil(2^52.5): from here a 53-bit significand's square has 106 bits (m * m >= 2^105).
+inline constexpr std::uint64_t kSquareWide = 0x16a09e667f3bcd;
+inline constexpr std::uint64_t kSquareBelow = 0x7ae147ae147ae000;  // <= 0.48 2^64
+inline constexpr std::uint64_t kSquareAbove = 0x851eb851eb852000;  // >= 0.52 2^64
+
 // Whether the exact square of x lies within 0.48 ULP of p = x * x, for p in [2^-40, 2^41) and no
 // power of two (where the ULP changes), from integer arithmetic alone. x's 53-bit significand m
 // squared is an integer of 106 bits (m >= 2^52.5) or 105, and p keeps its top 53 bits, rounded
@@ -229,13 +240,10 @@ namespace detail {
 // the low bits of m * m (wrapping), and as a fraction f of p's ULP they put the exact square
 // f ULP above the double below it and 1 - f below the one above, one of which is p.
 inline bool SquareNearRounding(double x) {
-  constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
-  const std::uint64_t m = (std::bit_cast<std::uint64_t>(x) & kMantissa) | (kMantissa + 1);
-  constexpr std::uint64_t kWide = 0x16a09e667f3bcd;  // ceil(2^52.5): m * m >= 2^105 from here
-  const std::uint64_t fraction = (m * m) << (m >= kWide ? 11 : 12);  // f 2^64
-  constexpr std::uint64_t kBelow = 0x7ae147ae147ae000;               // <= 0.48 2^64
-  constexpr std::uint64_t kAbove = 0x851eb851eb852000;               // >= 0.52 2^64
-  return fraction <= kBelow || fraction >= kAbove;
+  const std::uint64_t m =
+      (std::bit_cast<std::uint64_t>(x) & kSignificandBits) | (kSignificandBits + 1);
+  const std::uint64_t fraction = (m * m) << (m >= kSquareWide ? 11 : 12);  // f 2^64
+  return fraction <= kSquareBelow || fraction >= kSquareAbove;
 }
 
 }  // namespace detail
@@ -250,11 +258,9 @@ inline bool SquareNearRounding(double x) {
 inline double Pow2(double x) {
   const double p = x * x;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
-  const int exponent = static_cast<int>((bits >> 52) & 0x7ff);
-  constexpr std::uint64_t kMantissa = (std::uint64_t{1} << 52) - 1;
-  // p within [2^-40, 2^41) (so 2^-20 <= |x| < 2^20.5), not a power of two.
-  constexpr int kBias = 1023;
-  if (exponent < kBias - 40 || exponent > kBias + 40 || (bits & kMantissa) == 0) {
+  const std::uint64_t exponent = (bits >> 52) & 0x7ff;
+  if (exponent < detail::kSquareMinExponent || exponent > detail::kSquareMaxExponent ||
+      (bits & detail::kSignificandBits) == 0) {
     return CallLibm(LibmFunction::kPow, x, 2.0);
   }
   if (detail::SquareNearRounding(x)) return p;

@@ -125,6 +125,72 @@ TEST_CASE("CertifiedPow decides pow(1, y) but for a NaN y, and a signalling NaN 
   CHECK(Pow(1.0, kNaN) == 1.0);
 }
 
+TEST_CASE("CertifiedSquares decides only glibc's pow(x, 2), as Pow2's test does, on every path",
+          "[pow]") {
+  NumpyRng rng(17);
+  std::vector<double> x;
+  for (int i = 0; i < 1000000; ++i) {
+    const double magnitude = std::ldexp(1.0, static_cast<int>(rng.Integers(50)) - 25);
+    x.push_back((rng.NextDouble() * 2 - 1) * magnitude);
+  }
+  // Powers of two, square roots of powers of two (where m * m crosses 2^105) and the ends of
+  // the range, with their neighbours; the special values.
+  for (int e = -45; e <= 45; ++e) {
+    for (double edge : {std::ldexp(1.0, e), std::sqrt(std::ldexp(1.0, e))}) {
+      double v = edge;
+      for (int k = 0; k < 3; ++k) v = std::nextafter(v, 0.0);
+      for (int k = 0; k < 7; ++k, v = std::nextafter(v, 2 * v)) {
+        x.push_back(v);
+        x.push_back(-v);
+      }
+    }
+  }
+  for (double v : {0.0, -0.0, kInf, -kInf, kNaN, -kNaN, 1e-310, 0x1p-1074, 1e200, 1.5, -3.0}) {
+    x.push_back(v);
+  }
+  const int n = static_cast<int>(x.size());
+  const auto size = static_cast<std::size_t>(CertifiedPowSize(n));
+  x.resize(size, kNaN);  // padding: any value
+  for (PowPath path : {PowPath::kAuto, PowPath::kAvx512, PowPath::kAvx2, PowPath::kNone}) {
+    if (!PowPathAvailable(path)) {
+      CHECK_THROWS_AS(CertifiedSquares(x.data(), std::vector<double>(size).data(), n, path),
+                      std::invalid_argument);
+      continue;
+    }
+    CAPTURE(static_cast<int>(path));
+    std::vector<double> out(size);
+    CertifiedSquares(x.data(), out.data(), n, path);
+    int wrong = 0;
+    int undecided = 0;
+    int in_range = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const double expected = std::pow(x[k], 2.0);
+      if (Bits(SquareFromCertified(out[k], x[k])) != Bits(expected)) ++wrong;
+      if (!std::isnan(out[k]) && Bits(out[k]) != Bits(expected)) ++wrong;
+      const double magnitude = std::fabs(x[k]);
+      if (magnitude >= 0x1p-19 && magnitude < 0x1p19) {
+        ++in_range;
+        undecided += std::isnan(out[k]) ? 1 : 0;
+      }
+      // Outside Pow2's range, and for powers of two, the kernels leave glibc's pow to call.
+      const double square = x[k] * x[k];
+      const bool outside =
+          !(square >= 0x1p-40 && square < 0x1p41) || std::ldexp(1.0, std::ilogb(square)) == square;
+      if (path != PowPath::kNone && outside && !std::isnan(out[k])) ++wrong;
+    }
+    CHECK(wrong == 0);
+    REQUIRE(in_range > 700000);
+    if (path == PowPath::kNone) {
+      CHECK(undecided == 0);  // Pow2 itself
+    } else {
+      // Pow2's window (squares within 0.02 ULP of a midpoint go to glibc): about 4%.
+      CHECK(undecided > 0.035 * in_range);
+      CHECK(undecided < 0.045 * in_range);
+    }
+  }
+}
+
 TEST_CASE("FULLCYCLE_POW_KERNEL selects the automatic path", "[pow]") {
   setenv("FULLCYCLE_POW_KERNEL", "none", 1);
   CHECK(AutoPowPath() == PowPath::kNone);
