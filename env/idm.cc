@@ -189,8 +189,8 @@ void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneInde
                 TrafficScratch& scratch) {
   // Two batches first (acting changes no position, speed, heading, lane, target speed or
   // exponent): the free-road terms' powers, and the squares of the IDM ratios d* / d behind each
-  // vehicle's front vehicle on its own lane (Pow2's test, vectorised: inline, its checks cost
-  // about 8% of the paper road's time, and a late mispredicted branch where it fails).
+  // vehicle's front vehicle on its own lane (Pow2's test applied to vectors: inline, it cost about
+  // 8% of the paper road's time, half of that in a late mispredicted branch where it fails).
   const std::size_t count = vehicles.size();
   const auto size = static_cast<std::size_t>(CertifiedPowSize(static_cast<int>(count)));
   constexpr double kUnusedRatio = 1.5;  // no front, or not acting: decided (2.25), not read
