@@ -224,7 +224,8 @@ void CertifiedSquares(const double* x, double* out, int n, PowPath path) {
     case PowPath::kNone:
       break;
   }
-  for (int i = 0; i < CertifiedPowSize(n); ++i) out[i] = Pow2(x[i]);
+  for (int i = 0; i < n; ++i) out[i] = Pow2(x[i]);
+  for (int i = n; i < CertifiedPowSize(n); ++i) out[i] = kUndecided;  // padding: no glibc calls
 }
 
 }  // namespace fullcycle::env

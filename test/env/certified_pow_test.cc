@@ -21,6 +21,9 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::uint64_t Bits(double x) { return std::bit_cast<std::uint64_t>(x); }
 
+// The path kAuto stands for (FULLCYCLE_POW_KERNEL may name kNone).
+PowPath Resolved(PowPath path) { return path == PowPath::kAuto ? AutoPowPath() : path; }
+
 struct Arguments {
   std::vector<double> x, y;
 };
@@ -89,7 +92,7 @@ TEST_CASE("CertifiedPow decides only glibc's pow, on every path", "[pow]") {
     }
     CHECK(wrong == 0);
     REQUIRE(realistic > 100000);
-    if (path == PowPath::kNone) {
+    if (Resolved(path) == PowPath::kNone) {
       CHECK(decided == 0);
     } else {
       // The certificate's 0.47 ULP window for these (|y ln x| <= 3.2) passes 94% of them in
@@ -177,11 +180,11 @@ TEST_CASE("CertifiedSquares decides only glibc's pow(x, 2), as Pow2's test does,
       const double square = x[k] * x[k];
       const bool outside =
           !(square >= 0x1p-40 && square < 0x1p41) || std::ldexp(1.0, std::ilogb(square)) == square;
-      if (path != PowPath::kNone && outside && !std::isnan(out[k])) ++wrong;
+      if (Resolved(path) != PowPath::kNone && outside && !std::isnan(out[k])) ++wrong;
     }
     CHECK(wrong == 0);
     REQUIRE(in_range > 700000);
-    if (path == PowPath::kNone) {
+    if (Resolved(path) == PowPath::kNone) {
       CHECK(undecided == 0);  // Pow2 itself
     } else {
       // Pow2's window (squares within 0.02 ULP of a midpoint go to glibc): about 4%.
