@@ -133,6 +133,52 @@ bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
          std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
+// The gap along the unit axis (nx, ny) between rectangle a (half-extent `a_half` along it) and
+// rectangle b, less the relative displacement's projection on it: b's half-extent along the axis
+// is L/2 |u_b . n| + W/2 |w_b . n| for its heading u_b = (cos, sin) and w_b = (-sin, cos).
+double GapAlong(const Vehicle& a, const Vehicle& b, double a_half, double nx, double ny,
+                double dt) {
+  constexpr double kHalfL = kVehicleLength / 2;
+  constexpr double kHalfW = kVehicleWidth / 2;
+  const double b_half = kHalfL * std::fabs(b.cos_h * nx + b.sin_h * ny) +
+                        kHalfW * std::fabs(b.cos_h * ny - b.sin_h * nx);
+  const double centres = std::fabs((b.x - a.x) * nx + (b.y - a.y) * ny);
+  const double travel = std::fabs(((a.vx() - b.vx()) * nx + (a.vy() - b.vy()) * ny) * dt);
+  return centres - a_half - b_half - travel;
+}
+
+// Whether one of the four edge normals are_polygons_intersecting tests (each rectangle's heading
+// and its normal, either sign) separates the rectangles both where they are and after the frame's
+// relative displacement, by more than 1e-6 m: on that axis both of its distances are positive, so
+// it returns "neither intersecting nor will intersect" there at the latest (once both are false it
+// returns, whatever the order of the axes). For rectangles within 1e6 m of the origin, speeds up
+// to 1e3 m/s and dt <= 1 s, the difference between its arithmetic and this one stays far below
+// the margin: its edge normals come from rounded corners (their directions within about
+// 2 ulp(1e6) / W = 1.2e-10 rad of these, which over the broad phase's reach, at most 1,006 m
+// between the centres, is 1.2e-7 m), its projections are rounded within 4 ulp(1e6) = 5e-10 m each,
+// and cos_h^2 + sin_h^2 is 1 within 1e-15 (they are glibc's cosine and sine of the heading: only
+// SinCos writes them, and a vehicle starts with 1 and 0), so the axes here are unit ones within
+// 1e-15 too.
+bool SeparatedOnAnEdgeNormal(const Vehicle& a, const Vehicle& b, double dt) {
+  constexpr double kMargin = 1e-6;        // [m]
+  constexpr double kMaxCoordinate = 1e6;  // [m]
+  constexpr double kMaxSpeed = 1e3;       // [m/s]
+  const bool within = std::fabs(a.x) <= kMaxCoordinate && std::fabs(a.y) <= kMaxCoordinate &&
+                      std::fabs(b.x) <= kMaxCoordinate && std::fabs(b.y) <= kMaxCoordinate &&
+                      std::fabs(a.speed) <= kMaxSpeed && std::fabs(b.speed) <= kMaxSpeed &&
+                      dt > 0.0 && dt <= 1.0 && std::fabs(a.cos_h) <= 1.0 &&
+                      std::fabs(a.sin_h) <= 1.0 && std::fabs(b.cos_h) <= 1.0 &&
+                      std::fabs(b.sin_h) <= 1.0;
+  if (!within) return false;  // NaNs included
+  constexpr double kHalfL = kVehicleLength / 2;
+  constexpr double kHalfW = kVehicleWidth / 2;
+  // Across a's heading first: side by side on neighbouring lanes, the usual pair.
+  return GapAlong(a, b, kHalfW, -a.sin_h, a.cos_h, dt) > kMargin ||
+         GapAlong(b, a, kHalfW, -b.sin_h, b.cos_h, dt) > kMargin ||
+         GapAlong(a, b, kHalfL, a.cos_h, a.sin_h, dt) > kMargin ||
+         GapAlong(b, a, kHalfL, b.cos_h, b.sin_h, dt) > kMargin;
+}
+
 // The rest of handle_collisions for a pair that passed the broad phase: the polygon test, then
 // impacts and crashes.
 void Respond(Vehicle& a, Vehicle& b, double dt) {
@@ -152,7 +198,7 @@ void Respond(Vehicle& a, Vehicle& b, double dt) {
 
 // Respond, skipped where it would change nothing.
 void NarrowPhase(Vehicle& a, Vehicle& b, double dt) {
-  if (!AlignedAndApart(a, b, dt)) Respond(a, b, dt);
+  if (!AlignedAndApart(a, b, dt) && !SeparatedOnAnEdgeNormal(a, b, dt)) Respond(a, b, dt);
 }
 
 }  // namespace

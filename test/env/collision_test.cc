@@ -106,5 +106,64 @@ TEST_CASE("the pruned collision pass equals testing every pair in road order", "
   CHECK(crashes > 1000);  // the narrow phase did work
 }
 
+TEST_CASE("pairs near contact, turned any way and far out: the pruned pass equals the polygon test",
+          "[env][collision]") {
+  // Two vehicles placed around the distance where their swept rectangles start to touch (found by
+  // bisection on the reference), so that the separation tests' margins are what decides: the
+  // pruned pass (its skips included) must give the reference's crashes and impacts.
+  NumpyRng rng(31);
+  CollisionScratch scratch;
+  XOrder order;
+  int touching = 0;
+  int apart = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    const double origin = rng.Integers(2) == 0 ? rng.Uniform(0.0, 100.0) : rng.Uniform(-1e5, 1e5);
+    const double direction = rng.Uniform(-kPi, kPi);
+    const double heading_a = rng.Integers(3) == 0 ? rng.Uniform(-kPi, kPi) : rng.Uniform(-0.3, 0.3);
+    const double heading_b = rng.Integers(3) == 0 ? rng.Uniform(-kPi, kPi) : rng.Uniform(-0.3, 0.3);
+    const double speed_a = rng.Uniform(-5.0, 40.0);
+    const double speed_b = rng.Uniform(-5.0, 40.0);
+    const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0 / 15;
+    auto pair_at = [&](double distance) {
+      return std::vector<Vehicle>{
+          testing::VehicleAt(origin, 4.0, heading_a, speed_a),
+          testing::VehicleAt(origin + distance * std::cos(direction),
+                             4.0 + distance * std::sin(direction), heading_b, speed_b)};
+    };
+    auto reference_touches = [&](double distance) {
+      std::vector<Vehicle> v = pair_at(distance);
+      HandleCollision(v[0], v[1], dt);
+      return v[0].has_impact || v[0].crashed;
+    };
+    // The touching distance lies within [0, 20] m for these speeds: bisect it, then test around it.
+    double lo = 0.0;
+    double hi = 20.0;
+    if (!reference_touches(lo) || reference_touches(hi)) continue;
+    for (int step = 0; step < 60; ++step) {
+      const double mid = 0.5 * (lo + hi);
+      (reference_touches(mid) ? lo : hi) = mid;
+    }
+    const double offsets[] = {-1e-3, -1e-7, -1e-9, 0.0, 1e-9, 1e-7, 1e-5, 1e-3};
+    for (const double offset : offsets) {
+      std::vector<Vehicle> expected = pair_at(hi + offset);
+      HandleCollision(expected[0], expected[1], dt);
+      std::vector<Vehicle> got = pair_at(hi + offset);
+      order.index.clear();
+      SortByX(got, order);
+      HandleCollisions(got, order, dt, scratch);
+      for (std::size_t i = 0; i < 2; ++i) {
+        REQUIRE(got[i].crashed == expected[i].crashed);
+        REQUIRE(got[i].has_impact == expected[i].has_impact);
+        REQUIRE(got[i].impact_x == expected[i].impact_x);
+        REQUIRE(got[i].impact_y == expected[i].impact_y);
+      }
+      (expected[0].has_impact || expected[0].crashed ? touching : apart) += 1;
+    }
+  }
+  // Both sides of the contact were tested, many times.
+  CHECK(touching > 20000);
+  CHECK(apart > 40000);
+}
+
 }  // namespace
 }  // namespace fullcycle::env
