@@ -1,5 +1,6 @@
-// The collision pass on hand-built pairs: side by side below and above a vehicle width apart,
-// aligned and turned, and the impact displacement of an overlap.
+// The collision pass on hand-built pairs (side by side below and above a vehicle width apart,
+// aligned and turned, and the impact displacement of an overlap), and its pruned form against the
+// full polygon test on random scenes and around random contacts.
 #include "env/collision.h"
 
 #include <catch2/catch.hpp>
@@ -65,6 +66,14 @@ TEST_CASE("an overlap pushes the two vehicles apart along the separating axis",
   CHECK(a.impact_y == 0.0);
 }
 
+// What the collision pass writes: the same crashes and impacts.
+void RequireSameOutcome(const Vehicle& got, const Vehicle& want) {
+  REQUIRE(got.crashed == want.crashed);
+  REQUIRE(got.has_impact == want.has_impact);
+  REQUIRE(got.impact_x == want.impact_x);
+  REQUIRE(got.impact_y == want.impact_y);
+}
+
 TEST_CASE("the pruned collision pass equals testing every pair in road order", "[env][collision]") {
   NumpyRng rng(23);
   CollisionScratch scratch;
@@ -95,11 +104,7 @@ TEST_CASE("the pruned collision pass equals testing every pair in road order", "
     HandleCollisions(vehicles, order, 0.1, scratch);
     for (int i = 0; i < n; ++i) {
       const Vehicle& got = vehicles[static_cast<std::size_t>(i)];
-      const Vehicle& want = expected[static_cast<std::size_t>(i)];
-      REQUIRE(got.crashed == want.crashed);
-      REQUIRE(got.has_impact == want.has_impact);
-      REQUIRE(got.impact_x == want.impact_x);
-      REQUIRE(got.impact_y == want.impact_y);
+      RequireSameOutcome(got, expected[static_cast<std::size_t>(i)]);
       if (got.crashed) ++crashes;
     }
   }
@@ -151,12 +156,7 @@ TEST_CASE("pairs near contact, turned any way and far out: the pruned pass equal
       order.index.clear();
       SortByX(got, order);
       HandleCollisions(got, order, dt, scratch);
-      for (std::size_t i = 0; i < 2; ++i) {
-        REQUIRE(got[i].crashed == expected[i].crashed);
-        REQUIRE(got[i].has_impact == expected[i].has_impact);
-        REQUIRE(got[i].impact_x == expected[i].impact_x);
-        REQUIRE(got[i].impact_y == expected[i].impact_y);
-      }
+      for (std::size_t i = 0; i < 2; ++i) RequireSameOutcome(got[i], expected[i]);
       (expected[0].has_impact || expected[0].crashed ? touching : apart) += 1;
     }
   }
