@@ -131,9 +131,9 @@ TEST_CASE("pairs near contact, turned any way and far out: the pruned pass equal
     const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0 / 15;
     auto pair_at = [&](double distance) {
       return std::vector<Vehicle>{
-          testing::VehicleAt(origin, 4.0, heading_a, speed_a),
-          testing::VehicleAt(origin + distance * std::cos(direction),
-                             4.0 + distance * std::sin(direction), heading_b, speed_b)};
+          VehicleAt(origin, 4.0, heading_a, speed_a),
+          VehicleAt(origin + distance * std::cos(direction), 4.0 + distance * std::sin(direction),
+                    heading_b, speed_b)};
     };
     auto reference_touches = [&](double distance) {
       std::vector<Vehicle> v = pair_at(distance);
