@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "apps/bench/host.h"
 #include "apps/bench/median.h"
 #include "apps/bench/sim_cases.h"
 #include "apps/cli_checks.h"
@@ -39,17 +40,21 @@ void AddSimBenchCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand(
       "sim",
       "Policy steps per second of the native highway model (one thread, random actions, "
-      "resets included); prints the median and the best over trials (on a shared machine "
-      "load only slows a trial down, so the best is the steadiest figure of the code)");
+      "resets included); prints the CPU, the median and the best over trials (on a shared "
+      "machine load only slows a trial down, so the best is the steadiest figure of the "
+      "code) and whether the median meets issue 2's target (100,000 on the paper road, "
+      "20,000 on highway-v0 defaults)");
   static long steps = 20000;
   static int trials = 5;
   cmd->add_option("--steps", steps, "Policy steps per trial")->check(PositiveInteger());
   cmd->add_option("--trials", trials, "Trials per case (median reported)")
       ->check(PositiveInteger());
   cmd->callback([] {
+    std::printf("CPU: %s\n", CpuDescription().c_str());
     std::printf("IDM pow kernel: %s (FULLCYCLE_POW_KERNEL=avx512|avx2|none selects one)\n",
                 env::PowPathName(env::AutoPowPath()));
-    std::printf("%-58s %14s %12s %10s\n", "case", "median/s", "best/s", "episodes");
+    std::printf("%-58s %14s %12s %10s  %s\n", "case", "median/s", "best/s", "episodes",
+                "target (median)");
     for (const SimCase& c : SimCases()) {
       std::vector<double> rates;
       int episodes = 0;
@@ -58,8 +63,12 @@ void AddSimBenchCommand(CLI::App& app) {
         rates.push_back(trial.steps_per_second);
         episodes += trial.episodes;
       }
-      std::printf("%-58s %14.0f %12.0f %10d\n", c.name.c_str(), Median(rates),
-                  *std::max_element(rates.begin(), rates.end()), episodes);
+      const double median = Median(rates);
+      const std::string target = c.target > 0.0 ? std::to_string(static_cast<long>(c.target)) +
+                                                      (median >= c.target ? " met" : " not met")
+                                                : "-";
+      std::printf("%-58s %14.0f %12.0f %10d  %s\n", c.name.c_str(), median,
+                  *std::max_element(rates.begin(), rates.end()), episodes, target.c_str());
     }
   });
 }

@@ -12,6 +12,7 @@ namespace fullcycle::apps {
 struct SimCase {
   std::string name;
   env::HighwayConfig config;
+  double target = 0.0;  // issue 2's target in policy steps per second (0: none)
 };
 
 inline std::vector<SimCase> SimCases() {
@@ -20,8 +21,9 @@ inline std::vector<SimCase> SimCases() {
   paper.vehicles_count = 19;
   paper.simulation_frequency = 10;
   paper.reward_speed_range = {20.0, 32.0};
-  return {{"paper road (highway-v0, 5 lanes, 19 vehicles, 10 Hz)", paper},
-          {"highway-v0 defaults (4 lanes, 50 vehicles, 15 Hz)", env::PresetConfig("highway-v0")},
+  return {{"paper road (highway-v0, 5 lanes, 19 vehicles, 10 Hz)", paper, 100000.0},
+          {"highway-v0 defaults (4 lanes, 50 vehicles, 15 Hz)", env::PresetConfig("highway-v0"),
+           20000.0},
           {"highway-fast-v0 defaults (3 lanes, 20 vehicles, 5 Hz)",
            env::PresetConfig("highway-fast-v0")}};
 }

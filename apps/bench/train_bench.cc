@@ -15,6 +15,7 @@
 #include "agents/single_thread.h"
 #include "agents/tensor_batch.h"
 #include "agents/textbook_update.h"
+#include "apps/bench/host.h"
 #include "apps/bench/median.h"
 #include "apps/cli_checks.h"
 #include "env/numpy_rng.h"
@@ -131,6 +132,7 @@ CaseResult RunCase(const TrainCase& c, int updates, int trials) {
 void RunAll(int updates, int trials) {
   const bool openblas = agents::UseSingleThread();
   const char* blas_core = std::getenv("OPENBLAS_CORETYPE");
+  std::printf("CPU: %s\n", CpuDescription().c_str());
   std::printf(
       "train bench: obs %ld, actions %ld, batch 20, one thread (OpenBLAS pinned: %s; "
       "OPENBLAS_CORETYPE=%s); %d updates x %d trials, medians\n",
