@@ -17,7 +17,9 @@ namespace fullcycle::env {
 namespace {
 
 // Vehicle.step(dt) (clip_actions included), cos_h and sin_h recomputed where the heading changed.
-Vehicle ReferenceStep(Vehicle v, double dt, const Road& road) {
+// (Takes a reference: a Vehicle by value, 64-byte aligned, makes GCC print an ABI note.)
+Vehicle ReferenceStep(const Vehicle& before, double dt, const Road& road) {
+  Vehicle v = before;
   if (v.kind == VehicleKind::kStatic) return v;
   if (v.crashed) {
     v.steering = 0.0;
