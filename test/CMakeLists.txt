@@ -30,7 +30,7 @@ set_tests_properties(libm_floor_test PROPERTIES
 add_test(NAME libm_floor_bad_kernel_test COMMAND fullcycle-libm-floor --steps 20 --trials 1)
 set_tests_properties(libm_floor_bad_kernel_test PROPERTIES ENVIRONMENT "FULLCYCLE_POW_KERNEL=foo"
   PASS_REGULAR_EXPRESSION "^fullcycle-libm-floor: FULLCYCLE_POW_KERNEL=foo: expected avx512")
-# fullcycle-bench sim names the CPU and compares each case's median with issue 2's target.
+# fullcycle-bench sim names the CPU and compares each case's median with its speed target.
 add_test(NAME bench_sim_test COMMAND fullcycle-bench sim --steps 50 --trials 1)
 set_tests_properties(bench_sim_test PROPERTIES PASS_REGULAR_EXPRESSION
   "^CPU: [^\n]+\n.*\npaper road [^\n]* 100000 (met|not met)\nhighway-v0 defaults [^\n]* 20000 (met|not met)\nhighway-fast-v0 [^\n]* -\n$")

@@ -42,7 +42,7 @@ void AddSimBenchCommand(CLI::App& app) {
       "Policy steps per second of the native highway model (one thread, random actions, "
       "resets included); prints the CPU, the median and the best over trials (on a shared "
       "machine load only slows a trial down, so the best is the steadiest figure of the "
-      "code) and whether the median meets issue 2's target (100,000 on the paper road, "
+      "code) and whether the median meets the speed target (100,000 on the paper road, "
       "20,000 on highway-v0 defaults)");
   static long steps = 20000;
   static int trials = 5;

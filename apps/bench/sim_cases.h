@@ -12,7 +12,7 @@ namespace fullcycle::apps {
 struct SimCase {
   std::string name;
   env::HighwayConfig config;
-  double target = 0.0;  // issue 2's target in policy steps per second (0: none)
+  double target = 0.0;  // the speed target in policy steps per second (issue 2; 0: none)
 };
 
 inline std::vector<SimCase> SimCases() {
