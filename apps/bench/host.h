@@ -14,7 +14,8 @@ inline std::string CpuDescription() {
   auto value_of = [&line](const char* key, std::string& out) {
     if (!out.empty() || line.rfind(key, 0) != 0) return;
     const auto colon = line.find(':');
-    const auto start = colon == std::string::npos ? colon : line.find_first_not_of(' ', colon + 1);
+    if (colon == std::string::npos) return;
+    const auto start = line.find_first_not_of(' ', colon + 1);
     if (start != std::string::npos) out = line.substr(start);
   };
   while (std::getline(in, line) && !line.empty()) {  // the first processor's block
