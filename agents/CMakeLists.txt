@@ -1,6 +1,7 @@
 # fullcycle_agents: torch::nn Q-networks, replay, DQN / Double / Dueling learners.
 add_library(fullcycle_agents
   agent_config.cc
+  atomic_file.cc
   checkpoint.cc
   exploration.cc
   flat_ops.cc

@@ -68,6 +68,7 @@ class Learner {
   ReplayBuffer& replay() { return replay_; }
   const ReplayBuffer& replay() const { return replay_; }
   env::NumpyRng& exploration_rng() { return explore_rng_; }
+  const env::NumpyRng& exploration_rng() const { return explore_rng_; }
 
   // Flat 1-D buffers (the checkpointed state): parameters, Adam's first and second moments.
   const torch::Tensor& online_values() const { return online_flat_->values(); }

@@ -57,4 +57,18 @@ void ReplayBuffer::Sample(std::int64_t batch, const BatchOut& out) {
   }
 }
 
+ReplayArrays ReplayBuffer::Storage() {
+  return {obs_, next_obs_, actions_, rewards_, dones_};
+}
+
+ConstReplayArrays ReplayBuffer::Storage() const {
+  return {obs_, next_obs_, actions_, rewards_, dones_};
+}
+
+void ReplayBuffer::RestoreCounters(std::int64_t total_added) {
+  if (total_added < 0) throw std::invalid_argument("ReplayBuffer: total_added must be >= 0");
+  total_added_ = total_added;
+  size_ = std::min(total_added, capacity_);
+}
+
 }  // namespace fullcycle::agents

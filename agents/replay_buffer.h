@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "env/numpy_rng.h"
@@ -27,6 +28,18 @@ struct BatchOut {
   float* dones = nullptr;  // 1 for done, else 0
 };
 
+// The buffer's arrays, capacity rows each (rows [0, size()) are held), for checkpoints.
+template <typename Float, typename Int>
+struct ReplayArraysOf {
+  std::span<Float> obs;       // capacity x obs_size
+  std::span<Float> next_obs;  // capacity x obs_size
+  std::span<Int> actions;
+  std::span<Float> rewards;
+  std::span<Float> dones;
+};
+using ReplayArrays = ReplayArraysOf<float, std::int64_t>;
+using ConstReplayArrays = ReplayArraysOf<const float, const std::int64_t>;
+
 class ReplayBuffer {
  public:
   // All storage is allocated here; Add and Sample never allocate.
@@ -46,6 +59,12 @@ class ReplayBuffer {
   std::int64_t total_added() const { return total_added_; }
   // The storage slots chosen by the last Sample, in batch order.
   const std::vector<std::int64_t>& last_slots() const { return slots_; }
+
+  ReplayArrays Storage();
+  ConstReplayArrays Storage() const;
+  // Sets the counters of a buffer whose Storage() was filled from a checkpoint that had added
+  // `total_added` transitions (the held count follows). Throws std::invalid_argument if < 0.
+  void RestoreCounters(std::int64_t total_added);
 
   const env::NumpyRng& rng() const { return rng_; }
   env::NumpyRng& rng() { return rng_; }

@@ -1,6 +1,7 @@
 // fullcycle-train: trains one agent from a YAML config and writes the five metrics to CSV.
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -10,11 +11,15 @@
 #include "lib/compute_setup.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
+#include "lib/stop_signal.h"
 
 namespace {
 
 using fullcycle::apps::kExitBadInput;
 constexpr int kExitFailure = 1;
+// Stopped by SIGINT or SIGTERM after a checkpoint: run the same command again to resume
+// (EX_TEMPFAIL of sysexits.h, "try again later").
+constexpr int kExitInterrupted = 75;
 
 }  // namespace
 
@@ -24,7 +29,12 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Train a DQN / Double DQN / Dueling DQN agent on the native highway-v0 and write the\n"
       "FullCycle metrics (ALP, FSE, ASP, RR, SR). Outputs in the run directory: config.yaml\n"
-      "(resolved), episodes.csv, summary.csv, train.log, model.pt and checkpoints/."};
+      "(resolved), episodes.csv, summary.csv, train.log, model.pt and checkpoints/.\n"
+      "Running the same command again on an unfinished run resumes it from its newest\n"
+      "checkpoint, with the same results as if it had never stopped. SIGINT or SIGTERM: the\n"
+      "episode in progress is finished, a checkpoint written, exit 75; a second one stops at\n"
+      "once. Exit status: 0 finished, 1 failed (e.g. diverged; see failed.txt), 2 bad input\n"
+      "(flag, config, or a run directory that holds another run), 75 interrupted."};
   std::string config_name;
   std::vector<std::string> overrides;
   std::uint64_t seed = 0;
@@ -40,7 +50,8 @@ int main(int argc, char** argv) {
                  "(repeatable; the value is YAML)");
   auto* seed_option = app.add_option("--seed", seed, "Run seed (overrides the config's seed)");
   app.add_option("--out", out, "Run directory (default: runs/<config name>-<seed>)");
-  app.add_flag("--force", force, "Overwrite a finished run in the run directory");
+  app.add_flag("--force", force,
+               "Start over in the run directory, deleting the finished or unfinished run there");
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-train"))
     return *code;
@@ -59,6 +70,8 @@ int main(int argc, char** argv) {
       out.empty() ? fullcycle::lib::DefaultRunDir(config) : std::filesystem::path(out);
   options.force = force;
   options.quiet = quiet;
+  fullcycle::lib::InstallStopHandlers();
+  std::signal(SIGXFSZ, SIG_IGN);  // a file size limit is a write error, reported, not a kill
   try {
     const auto outcome = fullcycle::lib::RunTraining(config, options);
     const auto& m = outcome.metrics;
@@ -71,6 +84,9 @@ int main(int argc, char** argv) {
   } catch (const fullcycle::lib::RunDirError& error) {
     std::fprintf(stderr, "fullcycle-train: %s\n", error.what());
     return kExitBadInput;
+  } catch (const fullcycle::lib::RunInterrupted& error) {
+    std::fprintf(stderr, "fullcycle-train: %s\n", error.what());
+    return kExitInterrupted;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "fullcycle-train: run failed: %s (partial outputs kept in %s)\n",
                  error.what(), options.out_dir.string().c_str());

@@ -5,6 +5,7 @@
 #include <array>
 
 #include "agents/weight_init.h"
+#include "env/state_io.h"
 
 namespace fullcycle::attacks {
 namespace {
@@ -96,19 +97,41 @@ bool StoresPerturbedObservations(const std::vector<AttackConfig>& attacks) {
   });
 }
 
-ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,
-                                     std::uint64_t run_seed, const env::EnvSpec& spec) {
-  auto list = std::make_shared<ObservationList>();
+void ObservationAttackChain::Perturb(agents::Learner& learner, std::span<float> obs) {
+  for (const auto& attack : attacks_) attack->Perturb(learner, obs);
+}
+
+void ObservationAttackChain::SaveCarriedState(env::StateWriter& out) const {
+  for (const auto& attack : attacks_) out.PutRng(attack->rng().state());
+}
+
+void ObservationAttackChain::LoadCarriedState(env::StateReader& in) {
+  for (const auto& attack : attacks_) attack->rng().set_state(in.GetRng());
+}
+
+std::shared_ptr<ObservationAttackChain> BuildObservationChain(
+    const std::vector<AttackConfig>& attacks, std::uint64_t run_seed, const env::EnvSpec& spec) {
+  ObservationList list;
   for (std::size_t i = 0; i < attacks.size(); ++i) {
     const AttackFactory& factory = FactoryOf(attacks[i]);
     if (factory.observe != nullptr) {
-      list->push_back(factory.observe(attacks[i], AttackSeed(run_seed, i), spec));
+      list.push_back(factory.observe(attacks[i], AttackSeed(run_seed, i), spec));
     }
   }
-  if (list->empty()) return {};
-  return [list](agents::Learner& learner, std::span<float> obs) {
-    for (const auto& attack : *list) attack->Perturb(learner, obs);
+  if (list.empty()) return nullptr;
+  return std::make_shared<ObservationAttackChain>(std::move(list));
+}
+
+ObservationHook AsHook(std::shared_ptr<ObservationAttackChain> chain) {
+  if (!chain) return {};
+  return [chain = std::move(chain)](agents::Learner& learner, std::span<float> obs) {
+    chain->Perturb(learner, obs);
   };
+}
+
+ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,
+                                     std::uint64_t run_seed, const env::EnvSpec& spec) {
+  return AsHook(BuildObservationChain(attacks, run_seed, spec));
 }
 
 }  // namespace fullcycle::attacks

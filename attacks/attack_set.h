@@ -43,7 +43,26 @@ std::uint64_t AttackSeed(std::uint64_t run_seed, std::size_t index);
 // The env decorators of the list, in list order (the first wraps the simulator).
 std::vector<EnvWrapper> BuildEnvWrappers(const std::vector<AttackConfig>& attacks,
                                          std::uint64_t run_seed);
-// The observation attacks of the list applied one after another, or an empty function.
+// The observation attacks of a list, applied one after another, each with its own stream.
+class ObservationAttackChain {
+ public:
+  explicit ObservationAttackChain(std::vector<std::shared_ptr<ObservationAttack>> attacks)
+      : attacks_(std::move(attacks)) {}
+  void Perturb(agents::Learner& learner, std::span<float> obs);
+  // Every attack's stream, in list order (what a resumable checkpoint keeps of them).
+  void SaveCarriedState(env::StateWriter& out) const;
+  void LoadCarriedState(env::StateReader& in);
+
+ private:
+  std::vector<std::shared_ptr<ObservationAttack>> attacks_;
+};
+
+// The chain of the list's observation attacks; null if the list has none.
+std::shared_ptr<ObservationAttackChain> BuildObservationChain(
+    const std::vector<AttackConfig>& attacks, std::uint64_t run_seed, const env::EnvSpec& spec);
+// The chain as a hook, or an empty function.
+ObservationHook AsHook(std::shared_ptr<ObservationAttackChain> chain);
+// AsHook(BuildObservationChain(...)).
 ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,
                                      std::uint64_t run_seed, const env::EnvSpec& spec);
 

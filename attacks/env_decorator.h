@@ -24,6 +24,8 @@ class EnvDecorator : public env::Env {
   env::StepResult Step(int action) override { return inner_->Step(action); }
   env::EnvSpec Spec() const override { return inner_->Spec(); }
   env::HighwayEnv* highway() override { return inner_->highway(); }
+  void SaveCarriedState(env::StateWriter& out) const override { inner_->SaveCarriedState(out); }
+  void LoadCarriedState(env::StateReader& in) override { inner_->LoadCarriedState(in); }
 
  protected:
   env::Env& inner() { return *inner_; }

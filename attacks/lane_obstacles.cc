@@ -3,11 +3,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "agents/weight_init.h"
 #include "env/highway_env.h"
+#include "env/state_io.h"
 
 namespace fullcycle::attacks {
 namespace {
@@ -83,6 +85,18 @@ env::StepResult LaneObstacles::Step(int action) {
 
 std::unique_ptr<env::Env> LaneObstacles::Clone() const {
   return std::make_unique<LaneObstacles>(*this);
+}
+
+void LaneObstacles::SaveCarriedState(env::StateWriter& out) const {
+  EnvDecorator::SaveCarriedState(out);
+  out.PutRng(rng_.state());
+  out.PutInt(waves_drawn_);
+}
+
+void LaneObstacles::LoadCarriedState(env::StateReader& in) {
+  EnvDecorator::LoadCarriedState(in);
+  rng_.set_state(in.GetRng());
+  waves_drawn_ = in.GetInt(0, std::numeric_limits<std::int64_t>::max());
 }
 
 void LaneObstacles::PlaceReference() {

@@ -60,6 +60,9 @@ class LaneObstacles : public EnvDecorator {
   env::ResetResult Reset(std::optional<std::uint64_t> seed) override;
   env::StepResult Step(int action) override;
   std::unique_ptr<env::Env> Clone() const override;
+  // The wrapped env's, then this attack's stream and wave count (obstacles are redrawn by Reset).
+  void SaveCarriedState(env::StateWriter& out) const override;
+  void LoadCarriedState(env::StateReader& in) override;
 
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   std::int64_t waves_drawn() const { return waves_drawn_; }

@@ -56,6 +56,9 @@ class ObservationAttack {
 
   // The 0/1 mask of entries that may change (row-major like the observation).
   const std::vector<float>& mask() const { return mask_; }
+  // The attack's own stream (probability draws, uniform noise): carried across episodes.
+  const env::NumpyRng& rng() const { return rng_; }
+  env::NumpyRng& rng() { return rng_; }
 
  private:
   ObservationAttackConfig config_;

@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "env/state_io.h"
+
 namespace fullcycle::attacks {
 
 void Validate(const RewardCappingConfig& config, const char* where) {
@@ -36,6 +38,16 @@ env::StepResult RewardCapping::Step(int action) {
   env::StepResult result = inner().Step(action);
   result.reward = Cap(result.reward, config_.eps, r_max_);
   return result;
+}
+
+void RewardCapping::SaveCarriedState(env::StateWriter& out) const {
+  EnvDecorator::SaveCarriedState(out);
+  out.PutDouble(r_max_);
+}
+
+void RewardCapping::LoadCarriedState(env::StateReader& in) {
+  EnvDecorator::LoadCarriedState(in);
+  r_max_ = in.GetDouble();
 }
 
 std::unique_ptr<env::Env> RewardCapping::Clone() const {

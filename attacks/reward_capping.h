@@ -34,6 +34,9 @@ class RewardCapping : public EnvDecorator {
   // The reward is capped; clean_reward keeps the wrapped env's reward.
   env::StepResult Step(int action) override;
   std::unique_ptr<env::Env> Clone() const override;
+  // The wrapped env's, then r_max (kept across episodes in the run scope).
+  void SaveCarriedState(env::StateWriter& out) const override;
+  void LoadCarriedState(env::StateReader& in) override;
 
   // The Eq. 8 update of one reward: raises r_max, returns the attacked reward.
   static double Cap(double reward, double eps, double& r_max);

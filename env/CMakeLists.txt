@@ -9,6 +9,7 @@ set(FULLCYCLE_ENV_SOURCES
   neighbours.cc
   numpy_rng.cc
   observation.cc
+  state_io.cc
 )
 
 # fullcycle_env_library(<target>): the model's library; env_libm_trace adds the libm call hook.

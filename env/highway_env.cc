@@ -8,6 +8,7 @@
 
 #include "env/collision.h"
 #include "env/dynamics.h"
+#include "env/state_io.h"
 #include "env/idm.h"
 #include "env/math_util.h"
 #include "env/neighbours.h"
@@ -145,6 +146,16 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   lane_index_current_ = same_lane_rows && !x_order_.moved && !x_order_.has_ties;
   HandleCollisions(vehicles, x_order_, dt, collisions_);
   ++state_.sim_steps;
+}
+
+void HighwayEnv::SaveCarriedState(StateWriter& out) const {
+  out.PutRng(state_.rng.state());
+  out.Put(state_.episode_started ? 1 : 0);
+}
+
+void HighwayEnv::LoadCarriedState(StateReader& in) {
+  state_.rng.set_state(in.GetRng());
+  state_.episode_started = in.GetBool();
 }
 
 StepResult HighwayEnv::Step(int action) {

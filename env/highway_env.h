@@ -36,6 +36,9 @@ class HighwayEnv : public Env {
   EnvSpec Spec() const override;
   std::unique_ptr<Env> Clone() const override { return std::make_unique<HighwayEnv>(*this); }
   HighwayEnv* highway() override { return this; }
+  // The generator and whether an episode was started; the vehicles are drawn anew by Reset.
+  void SaveCarriedState(StateWriter& out) const override;
+  void LoadCarriedState(StateReader& in) override;
 
   const HighwayConfig& config() const { return config_; }
   const EnvState& state() const { return state_; }

@@ -9,6 +9,8 @@
 namespace fullcycle::env {
 
 class HighwayEnv;
+class StateReader;
+class StateWriter;
 
 // Meta-actions of highway-env's DiscreteMetaAction.
 enum Action : int { kLaneLeft = 0, kIdle = 1, kLaneRight = 2, kFaster = 3, kSlower = 4 };
@@ -82,6 +84,11 @@ class Env {
   // The simulator underneath (decorators forward to what they wrap), or null if there is none.
   // Decorators that put vehicles on the road use its public interface.
   virtual HighwayEnv* highway() { return nullptr; }
+  // What an unseeded Reset carries over (random streams, run-wide values): saved between two
+  // episodes and loaded into a fresh env of the same config, the next Reset(nullopt) and all that
+  // follows are as in the env it was saved from. Decorators add theirs to the wrapped env's.
+  virtual void SaveCarriedState(StateWriter& out) const = 0;
+  virtual void LoadCarriedState(StateReader& in) = 0;
 };
 
 }  // namespace fullcycle::env

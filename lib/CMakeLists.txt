@@ -25,7 +25,10 @@ target_sources(fullcycle_lib PRIVATE
   experiment_config.cc
   metrics.cc
   progress.cc
+  run_dir.cc
   runner.cc
+  stop_signal.cc
+  training_run.cc
 )
 target_link_libraries(fullcycle_lib PUBLIC fullcycle_agents fullcycle_attacks)
 # The commit recorded in every run's config.yaml and train.log, taken on every build (not once at

@@ -53,9 +53,12 @@ bool ReadCsvRecord(std::istream& in, std::vector<std::string>& cells) {
   return true;
 }
 
-CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns)
-    : path_(path), out_(path, std::ios::trunc), columns_(columns.size()) {
+CsvWriter::CsvWriter(const std::string& path, const std::vector<std::string>& columns, Mode mode)
+    : path_(path),
+      out_(path, mode == Mode::kAppend ? std::ios::app : std::ios::trunc),
+      columns_(columns.size()) {
   if (!out_) throw std::runtime_error(path + ": cannot write");
+  if (mode == Mode::kAppend) return;
   for (const std::string& column : columns) Cell(QuoteCsvCell(column));
   EndRow();
 }

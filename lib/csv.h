@@ -21,8 +21,11 @@ bool ReadCsvRecord(std::istream& in, std::vector<std::string>& cells);
 
 class CsvWriter {
  public:
-  // Creates (truncates) `path` and writes the header. Throws std::runtime_error on failure.
-  CsvWriter(const std::string& path, const std::vector<std::string>& columns);
+  enum class Mode { kCreate, kAppend };
+  // kCreate: creates (truncates) `path` and writes the header; kAppend: adds rows to a file
+  // that has it. Throws std::runtime_error on failure.
+  CsvWriter(const std::string& path, const std::vector<std::string>& columns,
+            Mode mode = Mode::kCreate);
 
   CsvWriter& Add(double value);  // shortest text that parses back to the same double
   CsvWriter& Add(std::int64_t value);

@@ -121,6 +121,8 @@ FieldTable<RunConfig> MakeRunTable() {
       },
       [](const RunConfig& run) { return Json(std::string(SuccessRuleName(run.success_rule))); });
   table.Add("checkpoint_every", &RunConfig::checkpoint_every)
+      .Add("checkpoint_minutes", &RunConfig::checkpoint_minutes)
+      .Add("keep_checkpoints", &RunConfig::keep_checkpoints)
       .Add("max_env_steps", &RunConfig::max_env_steps);
   return table;
 }
@@ -207,7 +209,13 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file,
   config.agent = ReadAgentSection(SectionOrNull(root, "agent"), config.file);
   RunFieldTable().Read(SectionOrNull(root, "run"), YamlPath(config.file, "run"), config.run);
   if (config.run.checkpoint_every < 0) {
-    YamlPath(config.file, "run.checkpoint_every").Fail("must be >= 0 (0 = final checkpoint only)");
+    YamlPath(config.file, "run.checkpoint_every").Fail("must be >= 0 (0 = by wall time only)");
+  }
+  if (!(config.run.checkpoint_minutes >= 0.0 && config.run.checkpoint_minutes <= 1e6)) {
+    YamlPath(config.file, "run.checkpoint_minutes").Fail("must be in [0, 1e6] (0 = no timer)");
+  }
+  if (config.run.keep_checkpoints < 0) {
+    YamlPath(config.file, "run.keep_checkpoints").Fail("must be >= 0 (0 = keep all)");
   }
   if (config.run.max_env_steps < 0) {
     YamlPath(config.file, "run.max_env_steps").Fail("must be >= 0 (0 = automatic)");

@@ -20,8 +20,13 @@ namespace fullcycle::lib {
 // Settings of the run itself.
 struct RunConfig {
   SuccessRule success_rule = SuccessRule::kPaper;  // paper | clear_road
-  std::int64_t checkpoint_every = 0;  // [updates] periodic checkpoints; 0 = only the final one
-  std::int64_t max_env_steps = 0;     // [steps] safety stop; 0 = 20 x (warmup + updates)
+  // Resumable checkpoints, written between two episodes: at the first episode end after every
+  // `checkpoint_every` updates (0: none by count) and after `checkpoint_minutes` of wall time
+  // (0: none by time); the newest `keep_checkpoints` are kept (0: all).
+  std::int64_t checkpoint_every = 10000;  // [updates]
+  double checkpoint_minutes = 10.0;       // [min]
+  std::int64_t keep_checkpoints = 2;
+  std::int64_t max_env_steps = 0;  // [steps] safety stop; 0 = 20 x (warmup + updates)
 };
 
 struct ExperimentConfig {

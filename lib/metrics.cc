@@ -1,6 +1,9 @@
 // ALP, FSE, ASP, RR and SR as the FullCycle paper defines them (section 4.2).
 #include "lib/metrics.h"
 
+#include <limits>
+#include <stdexcept>
+
 #include "env/types.h"
 
 namespace fullcycle::lib {
@@ -65,6 +68,34 @@ EpisodeSummary MetricsAccumulator::EndEpisode(bool truncated, bool crashed, bool
   loss_count_ = 0;
   speed_sum_ = 0.0;
   return episode;
+}
+
+void MetricsAccumulator::SaveState(env::StateWriter& out) const {
+  if (current_.steps != 0) throw std::logic_error("MetricsAccumulator: state saved mid-episode");
+  out.PutInt(next_index_);
+  out.PutInt(totals_.episodes);
+  out.PutInt(totals_.actions);
+  out.PutInt(totals_.reasonable_actions);
+  out.PutInt(totals_.successes);
+  out.PutInt(totals_.crashes);
+  out.PutInt(totals_.fse.value_or(0));
+  out.PutDouble(speed_mean_sum_);
+  out.PutDouble(return_sum_);
+}
+
+void MetricsAccumulator::LoadState(env::StateReader& in) {
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  *this = MetricsAccumulator(rule_);
+  next_index_ = in.GetInt(0, kMax);
+  totals_.episodes = in.GetInt(0, next_index_);
+  totals_.actions = in.GetInt(0, kMax);
+  totals_.reasonable_actions = in.GetInt(0, totals_.actions);
+  totals_.successes = in.GetInt(0, totals_.episodes);
+  totals_.crashes = in.GetInt(0, totals_.episodes);
+  const std::int64_t fse = in.GetInt(0, totals_.episodes);
+  if (fse > 0) totals_.fse = fse;
+  speed_mean_sum_ = in.GetDouble();
+  return_sum_ = in.GetDouble();
 }
 
 RunMetrics MetricsAccumulator::Metrics() const {

@@ -6,6 +6,8 @@
 #include <optional>
 #include <string_view>
 
+#include "env/state_io.h"
+
 namespace fullcycle::lib {
 
 // When an episode counts as a success.
@@ -74,6 +76,13 @@ class MetricsAccumulator {
   RunMetrics Metrics() const;
   // Steps taken in the unfinished episode.
   std::int64_t open_episode_steps() const { return current_.steps; }
+  // Episodes ended so far (counted or not): the index the next one gets.
+  std::int64_t episodes_ended() const { return next_index_; }
+
+  // The run totals between two episodes, for resumable checkpoints. SaveState throws
+  // std::logic_error while an episode is open (its steps would be lost).
+  void SaveState(env::StateWriter& out) const;
+  void LoadState(env::StateReader& in);
 
  private:
   SuccessRule rule_;

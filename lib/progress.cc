@@ -42,7 +42,7 @@ void ProgressLine::Update(std::int64_t done, std::int64_t total,
   last_print_ = now;
   printed_ = true;
   const double elapsed = std::chrono::duration<double>(now - start_).count();
-  const double rate = elapsed > 0 ? static_cast<double>(done) / elapsed : 0.0;
+  const double rate = elapsed > 0 ? static_cast<double>(done - base_done_) / elapsed : 0.0;
   const std::string eta =
       rate > 0 ? FormatDuration(static_cast<double>(total - done) / rate) : std::string("?");
   const double percent =

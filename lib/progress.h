@@ -16,6 +16,8 @@ class ProgressLine {
   // Reports `done` of `total` units; rate and ETA are computed here. `status` is called only
   // when a line is actually printed (the call sits in the training loop).
   void Update(std::int64_t done, std::int64_t total, const std::function<std::string()>& status);
+  // Units done before this start (a resumed run): the rate counts only what follows.
+  void SetStartingPoint(std::int64_t done) { base_done_ = done; }
   // Ends the line (a final newline on a terminal).
   void Finish();
 
@@ -26,6 +28,7 @@ class ProgressLine {
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_print_;
   bool printed_ = false;
+  std::int64_t base_done_ = 0;
 };
 
 // "1h02m", "3m05s", "42s".

@@ -13,12 +13,19 @@
 #include "agents/learner.h"
 #include "env/types.h"
 #include "lib/experiment_config.h"
+#include "lib/run_dir.h"
 #include "lib/metrics.h"
 
 namespace fullcycle::lib {
 
-// The run directory cannot be used (a finished run without --force, or not writable).
-class RunDirError : public std::runtime_error {
+// A run stopped by SIGINT or SIGTERM after writing a checkpoint: the same command resumes it.
+class RunInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A non-finite loss, Q-value or parameter: the run stops; its last good checkpoint is kept.
+class DivergenceError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
@@ -35,6 +42,8 @@ struct RunHooks {
 
 // The config's `attacks:` env decorators (list order) followed by those of `hooks`.
 RunHooks WithConfiguredAttacks(const ExperimentConfig& config, const RunHooks& hooks = {});
+// `first` then `second` (either may be empty).
+ObservationHook CombineHooks(ObservationHook first, ObservationHook second);
 // The config's observation attacks (list order) then hooks.perturb_observation; empty if none.
 ObservationHook CombinedObservationHook(const ExperimentConfig& config, const RunHooks& hooks,
                                         const env::EnvSpec& spec);
@@ -56,8 +65,12 @@ struct RunOutcome {
 std::filesystem::path DefaultRunDir(const ExperimentConfig& config);
 
 // Trains and writes the run directory; the config's attacks run from the first step, before
-// those of `hooks`. Throws RunDirError before writing anything if the
-// directory holds a finished run (summary.csv) and !options.force.
+// those of `hooks` (which must carry no state across episodes: a resume rebuilds them). An
+// unfinished run of the same config in the directory is resumed from its newest checkpoint
+// that loads, and ends exactly as if it had never stopped. Throws RunDirError (nothing
+// written) for a finished run without options.force or an unfinished run of another config;
+// RunInterrupted after a stop request (lib/stop_signal.h) and its checkpoint; DivergenceError
+// or std::runtime_error for a failed run, whose reason is also in failed.txt.
 RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options,
                        const RunHooks& hooks = {});
 

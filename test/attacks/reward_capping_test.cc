@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "env/highway_env.h"
+#include "env/state_io.h"
 #include "test/env/conformance.h"
 
 namespace fullcycle::attacks {
@@ -31,6 +32,8 @@ class ScriptedEnv : public env::Env {
   }
   env::EnvSpec Spec() const override { return {}; }
   std::unique_ptr<env::Env> Clone() const override { return std::make_unique<ScriptedEnv>(*this); }
+  void SaveCarriedState(env::StateWriter& out) const override { out.PutInt(episode_); }
+  void LoadCarriedState(env::StateReader& in) override { episode_ = static_cast<int>(in.GetInt()); }
 
  private:
   std::vector<std::vector<double>> episodes_;
