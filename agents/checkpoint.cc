@@ -313,9 +313,14 @@ auto WithArchive(const std::string& path, Load load) {
     InputArchive root;
     root.load_from(path);
     return load(root);
+  } catch (const CheckpointError&) {
+    throw;
   } catch (const c10::Error& e) {
     Bad(path, "cannot read the checkpoint (truncated or not a FullCycle checkpoint): " +
                   FirstLine(e.what_without_backtrace()));
+  } catch (const std::exception& e) {  // LibTorch's reader also throws standard exceptions
+    Bad(path, "cannot read the checkpoint (truncated or not a FullCycle checkpoint): " +
+                  FirstLine(e.what()));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "agents/checkpoint.h"
 #include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
 #include "lib/csv.h"
@@ -87,6 +88,9 @@ int main(int argc, char** argv) {
           config.name.c_str(), metrics.alp, metrics.asp, metrics.rr, metrics.sr,
           metrics.mean_return, static_cast<long long>(metrics.episodes), out.c_str());
     }
+  } catch (const fullcycle::agents::CheckpointError& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return fullcycle::apps::kExitBadInput;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
     return kExitFailure;

@@ -157,6 +157,7 @@ RunRecord ReadRun(const fs::path& dir) {
     run.last_log_line = LastLine(dir / "train.log");
     const fs::path sweep_log = dir.parent_path() / "logs" / (dir.filename().string() + ".log");
     if (fs::exists(sweep_log)) run.last_log_line = LastLine(sweep_log);
+    if (fs::exists(dir / "failed.txt")) run.failure = LastLine(dir / "failed.txt");
   }
   return run;
 }

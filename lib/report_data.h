@@ -48,6 +48,8 @@ struct RunRecord {
   // For unfinished runs: the last line of the sweep's log of the run (DIR/../logs/<dir>.log),
   // else of train.log.
   std::string last_log_line;
+  // For failed runs (a divergence or another error): the line of the run's failed.txt.
+  std::string failure;
   std::vector<EpisodePoint> episodes;  // post-warm-up episodes, in order
 };
 

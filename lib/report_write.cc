@@ -176,7 +176,11 @@ void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, C
     if (run.summary) continue;
     if (!any_unfinished) md << "\n## Unfinished runs (no summary.csv)\n\n";
     any_unfinished = true;
-    md << "- `" << run.dir.string() << "`: last log line: `" << run.last_log_line << "`\n";
+    if (!run.failure.empty()) {
+      md << "- `" << run.dir.string() << "`: failed: `" << run.failure << "`\n";
+    } else {
+      md << "- `" << run.dir.string() << "`: last log line: `" << run.last_log_line << "`\n";
+    }
   }
 }
 
@@ -217,7 +221,7 @@ void WriteRunsCsv(const std::vector<RunRecord>& runs, const fs::path& file) {
   for (const RunRecord& run : runs) {
     csv.Add(run.dir.string()).Add(run.name).Add(run.algorithm).Add(run.setting);
     csv.Add(static_cast<std::int64_t>(run.seed));
-    csv.Add(std::string(run.summary ? "finished" : "unfinished"));
+    csv.Add(std::string(run.summary ? "finished" : run.failure.empty() ? "unfinished" : "failed"));
     csv.Add(run.updates_budget);
     if (!run.summary) {
       for (int i = 0; i < 7; ++i) csv.AddEmpty();

@@ -1,21 +1,10 @@
 // The runner's public face: attack hooks, the CSV columns, and RunTraining around TrainingRun.
 #include "lib/runner.h"
 
-#include <fstream>
-
 #include "attacks/attack_set.h"
 #include "lib/training_run.h"
 
 namespace fullcycle::lib {
-namespace {
-
-// failed.txt: why the run stopped, for the report (best effort: the disk may be what failed).
-void RecordFailure(const RunDir& dir, const std::string& reason) {
-  std::ofstream out(dir.Failure(), std::ios::trunc);
-  out << reason << '\n';
-}
-
-}  // namespace
 
 RunHooks WithConfiguredAttacks(const ExperimentConfig& config, const RunHooks& hooks) {
   RunHooks out;
@@ -72,16 +61,7 @@ std::filesystem::path DefaultRunDir(const ExperimentConfig& config) {
 RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options,
                        const RunHooks& hooks) {
   TrainingRun run(config, options, hooks);  // RunDirError before anything is written
-  try {
-    return run.Run();
-  } catch (const RunDirError&) {
-    throw;
-  } catch (const RunInterrupted&) {
-    throw;
-  } catch (const std::exception& error) {
-    RecordFailure(RunDir{options.out_dir}, error.what());
-    throw;
-  }
+  return run.Run();
 }
 
 }  // namespace fullcycle::lib

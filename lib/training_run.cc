@@ -10,6 +10,7 @@
 #include <csignal>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 
 #include "agents/atomic_file.h"
 #include "env/highway_env.h"
@@ -150,10 +151,27 @@ TrainingRun::TrainingRun(const ExperimentConfig& config, const RunOptions& optio
 TrainingRun::~TrainingRun() { spdlog::drop(log_->name()); }
 
 RunOutcome TrainingRun::Run() {
-  if (!Resume()) StartFresh();
-  while (learner_.updates_done() < config_.agent.updates) Step();
-  progress_.Finish();
-  return Finish();
+  try {
+    if (!Resume()) StartFresh();
+    while (learner_.updates_done() < config_.agent.updates) Step();
+    progress_.Finish();
+    return Finish();
+  } catch (const RunDirError&) {
+    throw;
+  } catch (const RunInterrupted&) {
+    throw;
+  } catch (const std::exception& error) {
+    progress_.Finish();
+    RecordFailure(error.what());
+    throw;
+  }
+}
+
+// failed.txt and the log say why the run stopped (best effort: the disk may be what failed).
+void TrainingRun::RecordFailure(const std::string& reason) {
+  log_->error(reason);
+  std::ofstream out(dir_.Failure(), std::ios::trunc);
+  out << reason << '\n';
 }
 
 void TrainingRun::StartFresh() {

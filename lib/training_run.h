@@ -53,6 +53,7 @@ class TrainingRun {
   agents::CarriedState Carried() const;
   void Restore(const agents::CarriedState& carried);
   RunOutcome Finish();
+  void RecordFailure(const std::string& reason);
   double WallSeconds() const;
 
   const ExperimentConfig& config_;

@@ -50,3 +50,13 @@ add_test(NAME slurm_sweep_test
 set_tests_properties(sweep_test slurm_sweep_test PROPERTIES LABELS scripts TIMEOUT 600)
 # The cluster takes the Slurm ports and both cores.
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
+
+# fullcycle-train's resume, end to end (label "resume"): `kill` interrupts one run by SIGKILL at
+# many moments and by SIGTERM / SIGINT; `faults` tries a corrupted checkpoint, another config,
+# a diverging run, a full disk and an unwritable directory. Each compares with an uninterrupted run.
+foreach(mode kill faults)
+  add_test(NAME resume_${mode}_test
+    COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/resume_test.sh
+      $<TARGET_FILE_DIR:fullcycle-train> ${mode})
+  set_tests_properties(resume_${mode}_test PROPERTIES LABELS "resume;slow" TIMEOUT 300)
+endforeach()

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <filesystem>
+#include <fstream>
+#include <utility>
+#include <vector>
 #include <string>
 
 #include "run_binary.h"
@@ -48,8 +51,29 @@ TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
   const testing::RunResult mismatch = testing::RunBinary(
       FULLCYCLE_EVAL_BINARY, dir,
       {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--set", "agent.network.hidden=[8]"});
-  CHECK(mismatch.exit_code != 0);
-  CHECK_FALSE(mismatch.err.empty());
+  CHECK(mismatch.exit_code == 2);
+  CHECK_THAT(mismatch.err, Contains("online.q.0.weight has shape") &&
+                               Contains("a checkpoint of another network"));
+  CHECK(std::count(mismatch.err.begin(), mismatch.err.end(), '\n') == 1);
+
+  // Truncated and corrupted checkpoints: one line each, exit 2.
+  const std::string model = testing::ReadText(checkpoint);
+  const std::string damaged = dir.File("damaged.pt");
+  const std::string middle = model.substr(0, model.size() / 2) + std::string(50, '\x55') +
+                             model.substr(model.size() / 2 + 50);
+  for (const auto& [bytes, expected] :
+       std::vector<std::pair<std::string, std::string>>{
+           {model.substr(0, model.size() / 3), "cannot read the checkpoint"},
+           {model.substr(0, 10), "cannot read the checkpoint"},
+           {middle, "checksum mismatch"}}) {
+    std::ofstream(damaged, std::ios::binary | std::ios::trunc) << bytes;
+    const testing::RunResult bad = testing::RunBinary(
+        FULLCYCLE_EVAL_BINARY, dir, {"--checkpoint", damaged, "--config", "smoke.yaml"});
+    INFO(bad.err);
+    CHECK(bad.exit_code == 2);
+    CHECK_THAT(bad.err, Contains("fullcycle-eval: " + damaged + ": " + expected));
+    CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
+  }
 
   // A count that is no positive integer says what is expected.
   const testing::RunResult zero =
