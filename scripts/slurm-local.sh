@@ -12,12 +12,17 @@ Usage: scripts/slurm-local.sh start|stop|status STATE_DIR
           until the node is idle and prints the line for the caller to eval (nothing else goes
           to stdout):
             eval "$(scripts/slurm-local.sh start /tmp/slurm)"   # export SLURM_CONF=...
-          Starts only what is not running yet, so running it again is harmless.
-  stop    cancels the cluster's jobs, stops the daemons 'start' started and whatever they left
+          Starts only what is not running yet, so running it again is harmless. STATE_DIR must
+          be new, empty or one that 'start' set up (it marks it with STATE_DIR/.slurm-local).
+  stop    cancels the cluster's jobs, stops the daemons 'start' started (those of its pid files)
+          and the job processes they left (slurmstepd logging into STATE_DIR, and children)
   status  the daemons and the node; exit 0 when all three daemons run
+  stop and status refuse a STATE_DIR that 'start' did not set up (exit 2).
 
 Needs root and the packages slurm-wlm and munge (scripts/install-deps.sh --slurm). The daemons
 listen on the ports $SLURM_LOCAL_CTLD_PORT (default 6817) and $SLURM_LOCAL_SLURMD_PORT (6818).
+A requeued job may start again after $SLURM_LOCAL_REQUEUE_DELAY seconds (default 5; Slurm's own
+default, its cred_expire, is 120).
 EOF
 }
 
@@ -35,14 +40,42 @@ case "$action" in
   start | stop | status) ;;
   *) usage >&2; exit 2 ;;
 esac
+
+# Only a directory that 'start' set up is ever used, so that 'stop' cannot hit processes that
+# merely have files open under some other directory (STATE_DIR=/var would name the system's).
+marker_name=.slurm-local
+if [[ -e "$2" && ! -d "$2" ]]; then
+  note "$2: not a directory"
+  exit 2
+elif [[ -d "$2" && ! -f "$2/$marker_name" ]]; then
+  if [[ "$action" != start ]]; then
+    note "$2 was not set up by 'slurm-local.sh start' (no $2/$marker_name): not touching it"
+    exit 2
+  fi
+  if [[ -n "$(ls -A "$2")" ]]; then
+    note "$2 is not empty and was not set up by 'slurm-local.sh start': give a new or empty directory"
+    exit 2
+  fi
+elif [[ ! -e "$2" && "$action" != start ]]; then
+  die "$2: no such directory"
+fi
+requeue_delay="${SLURM_LOCAL_REQUEUE_DELAY:-5}"
+[[ "$requeue_delay" =~ ^[1-9][0-9]{0,4}$ ]] || {
+  note "SLURM_LOCAL_REQUEUE_DELAY: expected seconds (1 or more), got '$requeue_delay'"
+  exit 2
+}
+
 [[ "$(id -u)" -eq 0 ]] || die "must run as root (slurmd runs every job as its user)"
 for tool in munged mungekey munge unmunge slurmctld slurmd sinfo squeue scancel; do
   command -v "$tool" >/dev/null ||
     die "$tool not found: run scripts/install-deps.sh --slurm (or apt-get install slurm-wlm munge)"
 done
 
-[[ "$action" == start ]] && mkdir -p "$2"
-[[ -d "$2" ]] || die "$2: no such directory"
+if [[ "$action" == start && ! -f "$2/$marker_name" ]]; then
+  mkdir -p "$2"
+  echo "A one-node Slurm cluster of scripts/slurm-local.sh; stop it with: slurm-local.sh stop DIR" \
+    >"$2/$marker_name"
+fi
 state="$(cd "$2" && pwd)"
 conf="$state/slurm.conf"
 munge_dir="$state/munge"
@@ -125,7 +158,8 @@ SlurmUser=root
 SlurmdUser=root
 AuthType=auth/munge
 CredType=cred/munge
-AuthInfo=socket=$munge_socket
+# cred_expire: also how long a requeued job waits before it may start again.
+AuthInfo=socket=$munge_socket,cred_expire=$requeue_delay
 MpiDefault=none
 MailProg=/bin/true
 ProctrackType=proctrack/linuxproc
@@ -138,8 +172,9 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 SlurmdParameters=config_overrides
 ReturnToService=2
-# Start a job as soon as it can run (by default batch jobs wait up to 3 s for the scheduler).
-SchedulerParameters=batch_sched_delay=0
+# Start a job as soon as it can run: by default batch jobs wait up to 3 s for the scheduler, and
+# a requeued job, once its delay is over, for the next pass of the main scheduling loop (60 s).
+SchedulerParameters=batch_sched_delay=0,sched_interval=1
 StateSaveLocation=$state/ctld
 SlurmdSpoolDir=$state/spool
 SlurmctldPidFile=${pid_file[slurmctld]}

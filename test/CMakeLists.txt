@@ -42,12 +42,15 @@ set_tests_properties(bench_bad_kernel_test PROPERTIES ENVIRONMENT "FULLCYCLE_POW
 # sweep_test: scripts/sweep.sh on this machine. slurm_sweep_test: sweep.sh --slurm on a one-node
 # Slurm cluster it starts (scripts/slurm-local.sh); skipped unless root with slurm-wlm and munge.
 # They get the directory of fullcycle-train; the Slurm test also runs fullcycle-report from it.
+# slurm_local_test: slurm-local.sh refuses directories it did not set up (no binaries, no root).
 add_test(NAME sweep_test
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/sweep_test.sh $<TARGET_FILE_DIR:fullcycle-train>)
 add_test(NAME slurm_sweep_test
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/slurm_sweep_test.sh
     $<TARGET_FILE_DIR:fullcycle-train>)
-set_tests_properties(sweep_test slurm_sweep_test PROPERTIES LABELS scripts TIMEOUT 600)
+add_test(NAME slurm_local_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/slurm_local_test.sh)
+set_tests_properties(sweep_test slurm_sweep_test slurm_local_test PROPERTIES
+  LABELS scripts TIMEOUT 600)
 # The cluster takes the Slurm ports and both cores.
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
