@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # scripts/sweep.sh --slurm on a real one-node Slurm cluster (scripts/slurm-local.sh): the job
-# array runs every run, the dependent job builds the report, a second submission only reports.
+# array runs every run, the dependent job builds the report, a second submission only reports;
+# tasks interrupted while they train (warned as before their time limit, or requeued as when
+# preempted) checkpoint, are requeued, resume and end with the results of an uninterrupted run,
+# and the report waits for them.
 # Usage: slurm_sweep_test.sh BIN_DIR (holding fullcycle-train and fullcycle-report)
 # Exits 77 (skipped) when not root or Slurm and munge are not installed.
 set -euo pipefail
@@ -47,6 +50,11 @@ diagnose() {
 # job_states JOB: one "JobState ExitCode" line per job (per task for an array job).
 job_states() {
   scontrol -o show job "$1" 2>/dev/null | sed -E 's/.* JobState=([A-Z_]+) .* ExitCode=([0-9:]+) .*/\1 \2/'
+}
+
+# job_field JOB FIELD: the field of a job (or array task JOB_TASK), e.g. Restarts or StartTime.
+job_field() {
+  scontrol -o show job "$1" 2>/dev/null | grep -oE "(^| )$2=[^ ]*" | head -n 1 | cut -d= -f2
 }
 
 # wait_done JOB [FAILED]: waits until every task of JOB has ended; fails unless all but FAILED
@@ -116,5 +124,47 @@ report="$(submitted_job "$tmp/again.log" "report job")"
 [[ -n "$report" ]] || { cat "$tmp/again.log" >&2; fail "no report job submitted"; }
 wait_done "$report"
 [[ "$out/report/table.md" -nt "$tmp/mark" ]] || fail "the second report job did not rewrite table.md"
+
+step "an uninterrupted local sweep of longer runs, for reference"
+run_sweep "$tmp/reference.log" 0 --jobs 2 --seeds 0-1 --out "$tmp/reference" "${long_sets[@]}" \
+  smoke.yaml
+out="$tmp/resume"
+step "submitting them; interrupting both tasks while they train"
+run_sweep "$tmp/resume.log" 0 --seeds 0-1 --out "$out" "${long_sets[@]}" --slurm \
+  --time=00:10:00 -- smoke.yaml
+array="$(submitted_job "$tmp/resume.log" "job array")"
+report="$(submitted_job "$tmp/resume.log" "report job")"
+[[ -n "$array" && -n "$report" ]] || { cat "$tmp/resume.log" >&2; fail "no job ids in the output"; }
+wait_for_training "$out" smoke-0 smoke-1
+# Task 0: the warning its time limit would bring (sbatch --signal=B:USR1@...), to its batch shell
+# only; it has the run checkpoint and requeues itself. Task 1: requeued as a preemption would,
+# Slurm's TERM reaching every process of the task; the run checkpoints before Slurm kills it.
+scancel --batch --signal=USR1 "${array}_0"
+scontrol requeue "${array}_1"
+until [[ "$(job_field "${array}_0" Restarts)" == 1 && "$(job_field "${array}_1" Restarts)" == 1 ]]; do
+  ((SECONDS < deadline)) || { diagnose; fail "the tasks of $array were not requeued"; }
+  sleep 0.2
+done
+[[ "$(job_field "$report" JobState)" == PENDING ]] ||
+  { diagnose; fail "report job $report did not wait for the requeued tasks"; }
+wait_done "$array"
+wait_done "$report"
+step "requeued tasks done after $((SECONDS - start_time)) s"
+for i in 0 1; do
+  [[ "$(job_field "${array}_$i" Restarts)" == 1 ]] ||
+    fail "task ${array}_$i ran $(job_field "${array}_$i" Restarts) more time(s), expected 1"
+done
+expect_in "$out"/slurm/*/task-0.out "warned (USR1)" "requeueing ${array}_0"
+expect_in "$out"/slurm/*/task-1.out "interrupted and checkpointed"
+expect_resumed "$out/logs/smoke-0.log" "$out/logs/smoke-1.log"
+expect_finished "$out" smoke-0 smoke-1
+expect_same_results "$tmp/reference" "$out" smoke-0 smoke-1
+# The report job started after the last task ended (second resolution).
+last_end="$(for i in 0 1; do job_field "${array}_$i" EndTime; done | sort | tail -n 1)"
+report_start="$(job_field "$report" StartTime)"
+[[ ! "$report_start" < "$last_end" ]] ||
+  fail "report job $report started at $report_start, before the last task ended ($last_end)"
+expect_in "$out/report/table.md" smoke
+! grep -q "Unfinished runs" "$out/report/table.md" || fail "the report lists unfinished runs"
 
 step "ok ($((SECONDS - start_time)) s)"
