@@ -175,17 +175,21 @@ void WriteArchive(OutputArchive& root, std::uint64_t checksum, const std::string
 
 std::string FirstLine(const std::string& text) { return text.substr(0, text.find('\n')); }
 
+std::string MissingEntry(const std::string& full_key) {
+  return "missing entry " + full_key + " (a checkpoint of another network or kind?)";
+}
+
 InputArchive Child(InputArchive& archive, const std::string& key, const std::string& full_key,
                    const std::string& path) {
   InputArchive child;
-  if (!archive.try_read(key, child)) Bad(path, "missing entry " + full_key);
+  if (!archive.try_read(key, child)) Bad(path, MissingEntry(full_key));
   return child;
 }
 
 torch::Tensor ReadTensor(InputArchive& archive, const std::string& key,
                          const std::string& full_key, const std::string& path) {
   torch::Tensor value;
-  if (!archive.try_read(key, value)) Bad(path, "missing entry " + full_key);
+  if (!archive.try_read(key, value)) Bad(path, MissingEntry(full_key));
   return value;
 }
 

@@ -131,8 +131,9 @@ TEST_CASE("a model checkpoint is not resumable; another network is named", "[che
   const auto path = (std::filesystem::temp_directory_path() / "fullcycle_model_only.pt").string();
   SaveCheckpoint(original, path);
   Learner copy(SmallConfig(), kObs, 5, 2);
-  CHECK_THROWS_MATCHES(LoadResumeCheckpoint(copy, path), CheckpointError,
-                       Catch::Message(path + ": missing entry replay"));
+  CHECK_THROWS_AS(LoadResumeCheckpoint(copy, path), CheckpointError);
+  CHECK_THROWS_WITH(LoadResumeCheckpoint(copy, path),
+                    Catch::StartsWith(path + ": missing entry replay (a checkpoint"));
   AgentConfig wider = SmallConfig();
   wider.network.hidden = {32, 8};
   Learner other(wider, kObs, 5, 1);
