@@ -4,7 +4,7 @@ set -euo pipefail
 
 usage() {
   cat <<'EOF'
-Usage: scripts/sweep.sh [--jobs N] [--seeds LIST] [--out DIR] [--set key=value ...]
+Usage: scripts/sweep.sh [--jobs N] [--seeds LIST] [--out DIR] [--set key=value ...] [--report]
                         [--slurm [SBATCH_OPTION ...] [--]] [--signal-lead SECONDS] CONFIG...
 
 Runs fullcycle-train once per CONFIG x seed, into DIR/<config stem>-<seed>/ (with the log of the
@@ -27,6 +27,7 @@ Options:
                  (--slurm) how long before a task's time limit Slurm warns it (default 120;
                  Slurm may warn up to 60 s earlier; 0: no warning). The warned task has its
                  run write a checkpoint, then requeues itself; the requeued task resumes.
+                 Use this rather than sbatch's --signal: the task takes the warning as USR1.
   --report       (local) build the report in DIR/report when all runs have finished
   -h, --help     this text
 
