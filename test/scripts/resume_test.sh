@@ -45,31 +45,52 @@ start=$(date +%s%N)
 train --out "$tmp/ref" >/dev/null
 ref_ms=$((($(date +%s%N) - start) / 1000000))
 
-kill_test() {
-  local dir="$tmp/killed" kills=0 mid_checkpoint=0 attempt=0 pid status resumed=()
-  while [[ ! -f "$dir/summary.csv" ]]; do
-    ((attempt < 60)) || fail "no finish after $attempt starts"
-    train_bg --out "$dir" >"$tmp/out" 2>"$tmp/err"
-    pid=$!
-    if ((attempt % 4 == 3)); then
-      # Kill while a checkpoint is being written (its temporary file exists).
-      local polls=0
+# kill_at DIR MODE: starts the run in DIR and SIGKILLs it: "early" 0.1 s after the start,
+# "write" while its next checkpoint is being written (the temporary file exists), or a number:
+# a few milliseconds after its newest checkpoint has reached that update. Sets $landed to 1
+# if the process was still alive when killed.
+kill_at() {
+  local dir="$1" mode="$2" pid polls=0
+  train_bg --out "$dir" >"$tmp/out" 2>"$tmp/err"
+  pid=$!
+  case "$mode" in
+    early) sleep 0.1 ;;
+    write)
       while kill -0 "$pid" 2>/dev/null && ! compgen -G "$dir/checkpoints/*.tmp" >/dev/null; do
-        ((++polls < 2000000)) || break
+        ((++polls < 5000000)) || break
       done
-      kill -9 "$pid" 2>/dev/null && mid_checkpoint=$((mid_checkpoint + 1)) && kills=$((kills + 1))
-    else
-      sleep "0.$((2 + attempt % 8))"
-      kill -9 "$pid" 2>/dev/null && kills=$((kills + 1))
+      ;;
+    *)
+      while kill -0 "$pid" 2>/dev/null && (($(newest_update "$dir") < mode)); do sleep 0.005; done
+      sleep "0.00$((RANDOM % 10))"
+      ;;
+  esac
+  landed=0
+  kill -9 "$pid" 2>/dev/null && landed=1
+  local status=0
+  wait "$pid" || status=$?
+  ((status == 0 || status == 137)) || { cat "$tmp/err" >&2; fail "$mode: exit $status"; }
+  resumed+=("$(sed -nE 's/.*resuming from update ([0-9]+).*/\1/p' "$tmp/err")")
+}
+
+kill_test() {
+  local dir="$tmp/killed" kills=0 mid_checkpoint=0 k mode resumed=()
+  # Kills spread over the run: at start-up, then after each twelfth of the updates, every
+  # third one while a checkpoint is written.
+  for k in early early 1 2 3 4 5 6 7 8 9 10 11; do
+    mode="$k"
+    [[ "$k" == early ]] || mode=$((k * updates / 12))
+    kill_at "$dir" "$mode"
+    kills=$((kills + landed))
+    if [[ "$k" != early ]] && ((k % 3 == 0)); then
+      kill_at "$dir" write
+      kills=$((kills + landed))
+      mid_checkpoint=$((mid_checkpoint + landed))
     fi
-    status=0
-    wait "$pid" || status=$?
-    ((status == 0 || status == 137)) || { cat "$tmp/err" >&2; fail "start $attempt exited $status"; }
-    resumed+=("$(sed -nE 's/.*resuming from update ([0-9]+).*/\1/p' "$tmp/err")")
-    attempt=$((attempt + 1))
   done
-  step "$kills kills ($mid_checkpoint while a checkpoint was written) in $attempt starts;" \
-    "resumed from updates: ${resumed[*]}"
+  train --out "$dir" >/dev/null 2>"$tmp/err"
+  step "$kills kills ($mid_checkpoint while a checkpoint was written); resumed from updates:" \
+    "${resumed[*]}"
   ((kills >= 10)) || fail "only $kills kills landed before the run finished"
   ((mid_checkpoint >= 2)) || fail "only $mid_checkpoint kills landed during a checkpoint write"
   same_as_reference "$dir"
@@ -98,16 +119,21 @@ term_test() {
   ((resume_ms < ref_ms * 6 / 10)) ||
     fail "the resumed start took $resume_ms ms, the whole run $ref_ms ms"
 
-  # A second SIGINT stops at once.
+  # A second signal stops at once.
   dir="$tmp/int"
   train_bg --out "$dir" >/dev/null 2>&1
   pid=$!
-  sleep 0.8
+  # Once training runs (the handlers are installed by then).
+  while kill -0 "$pid" 2>/dev/null && (($(newest_update "$dir") < 500)); do sleep 0.01; done
+  # Both signals pending at once (the process stopped meanwhile): the first sets the stop
+  # request, the second ends the process (two of one kind would merge into one).
+  kill -STOP "$pid"
   kill -INT "$pid"
-  kill -INT "$pid"
+  kill -TERM "$pid"
+  kill -CONT "$pid"
   status=0
   wait "$pid" || status=$?
-  ((status == 130 || status == 75)) || fail "two SIGINTs: exit $status, expected 130 (or 75)"
+  ((status == 130 || status == 143)) || fail "SIGINT then SIGTERM: exit $status, expected 130/143"
   train --out "$dir" >/dev/null 2>&1
   same_as_reference "$dir"
 }
