@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <fstream>
-#include <regex>
 
 #include "lib/csv.h"
 
@@ -38,6 +37,29 @@ std::optional<std::string> Difference(const Json& saved, const Json& current,
          ", now " + current.dump() + ")";
 }
 
+// Reads the digits of `text` from `pos` up to `end_marker`; false unless there are 1 to 18.
+bool ReadCount(const std::string& text, std::size_t& pos, const std::string& end_marker,
+               std::int64_t& out) {
+  const std::size_t end = text.find(end_marker, pos);
+  if (end == std::string::npos || end == pos || end - pos > 18) return false;
+  out = 0;
+  for (; pos < end; ++pos) {
+    if (text[pos] < '0' || text[pos] > '9') return false;
+    out = out * 10 + (text[pos] - '0');
+  }
+  pos += end_marker.size();
+  return true;
+}
+
+// update_<U>_episode_<E>.pt
+bool ParseCheckpointName(const std::string& name, CheckpointFile& file) {
+  const std::string prefix = "update_";
+  if (name.rfind(prefix, 0) != 0) return false;
+  std::size_t pos = prefix.size();
+  return ReadCount(name, pos, "_episode_", file.updates) &&
+         ReadCount(name, pos, ".pt", file.episodes) && pos == name.size();
+}
+
 void ClearRun(const RunDir& dir) {
   for (const fs::path& file :
        {dir.Summary(), dir.Episodes(), dir.Model(), dir.Failure(), dir.Config(), dir.Log()}) {
@@ -64,14 +86,13 @@ fs::path CheckpointPath(const RunDir& dir, std::int64_t updates, std::int64_t ep
 }
 
 std::vector<CheckpointFile> ListCheckpoints(const RunDir& dir) {
-  static const std::regex pattern(R"(update_(\d{1,18})_episode_(\d{1,18})\.pt)");
   std::vector<CheckpointFile> files;
   std::error_code error;
   for (const auto& entry : fs::directory_iterator(dir.Checkpoints(), error)) {
-    std::smatch match;
-    const std::string name = entry.path().filename().string();
-    if (!entry.is_regular_file() || !std::regex_match(name, match, pattern)) continue;
-    files.push_back({entry.path(), std::stoll(match[1]), std::stoll(match[2])});
+    CheckpointFile file{entry.path()};
+    if (entry.is_regular_file() && ParseCheckpointName(entry.path().filename().string(), file)) {
+      files.push_back(file);
+    }
   }
   std::sort(files.begin(), files.end(), [](const CheckpointFile& a, const CheckpointFile& b) {
     return a.episodes > b.episodes;

@@ -16,6 +16,7 @@ add_dependencies(fullcycle_sim_test fullcycle-sim)
 fullcycle_add_test(metrics_test metrics_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(experiment_config_test experiment_config_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(runner_test runner_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(run_dir_test run_dir_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(report_test report_test.cc LIBS fullcycle_lib)
 
 # fullcycle-train end to end.
