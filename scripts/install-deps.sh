@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs FullCycle's build and run dependencies from Debian 12 packages (idempotent).
 # Run as root (or with sudo available). Does nothing when everything is already installed.
-# Usage: install-deps.sh [--slurm]   (--slurm: also Slurm and munge, for scripts/slurm-local.sh)
+# Usage: install-deps.sh [--slurm]   (--slurm: what the whole test suite needs besides: Slurm and
+# munge, for scripts/slurm-local.sh, and Python's torch, for test/python/; scripts/test.sh uses it)
 set -euo pipefail
 
 packages=(
@@ -14,7 +15,10 @@ packages=(
 
 case "${1:-}" in
   "") ;;
-  --slurm) packages+=(slurm-wlm munge) ;;  # a one-node cluster for sweep.sh --slurm and its test
+  --slurm)
+    packages+=(slurm-wlm munge)  # a one-node cluster for sweep.sh --slurm and its test
+    packages+=(python3-torch)    # test/python/checkpoint_read_test.py reads model.pt in Python
+    ;;
   *) echo "install-deps: unknown option $1 (usage: install-deps.sh [--slurm])" >&2; exit 2 ;;
 esac
 

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite from a fresh clone: installs what is missing, builds (warnings are errors),
-# runs every test, the Slurm sweep test on a local one-node cluster included (slurm-wlm, munge).
+# runs every test, the Slurm sweep test on a local one-node cluster (slurm-wlm, munge) and the
+# Python reading of checkpoints (python3-torch) included.
 # Usage: scripts/test.sh [extra ctest args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
