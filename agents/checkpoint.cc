@@ -53,9 +53,12 @@ torch::Tensor Words(const std::vector<std::uint64_t>& words) {
 }
 
 std::vector<std::uint64_t> RngWords(const env::NumpyRngState& state) {
-  return {static_cast<std::uint64_t>(state.state >> 64), static_cast<std::uint64_t>(state.state),
-          static_cast<std::uint64_t>(state.inc >> 64),   static_cast<std::uint64_t>(state.inc),
-          state.has_uint32 ? 1u : 0u,                    state.uinteger};
+  return {static_cast<std::uint64_t>(state.state >> 64),
+          static_cast<std::uint64_t>(state.state),
+          static_cast<std::uint64_t>(state.inc >> 64),
+          static_cast<std::uint64_t>(state.inc),
+          state.has_uint32 ? 1u : 0u,
+          state.uinteger};
 }
 
 // The held rows of a replay array (rows [0, held) of `row_size` values).
@@ -92,13 +95,13 @@ std::uint64_t StateChecksum(const Learner& learner, const CarriedState* carried)
   sum.Add(static_cast<std::uint64_t>(learner.env_steps()));
   if (carried == nullptr) return sum.value();
   const ReplayTensors replay = HeldReplay(learner.replay());
-  for (const torch::Tensor& t : {replay.obs, replay.next_obs, replay.actions, replay.rewards,
-                                 replay.dones}) {
+  for (const torch::Tensor& t :
+       {replay.obs, replay.next_obs, replay.actions, replay.rewards, replay.dones}) {
     sum.Add(t);
   }
   sum.Add(static_cast<std::uint64_t>(learner.replay().total_added()));
-  for (const auto& words : {RngWords(learner.exploration_rng().state()),
-                            RngWords(learner.replay().rng().state())}) {
+  for (const auto& words :
+       {RngWords(learner.exploration_rng().state()), RngWords(learner.replay().rng().state())}) {
     for (const std::uint64_t w : words) sum.Add(w);
   }
   for (const auto& [name, words] : *carried) {
@@ -186,8 +189,8 @@ InputArchive Child(InputArchive& archive, const std::string& key, const std::str
   return child;
 }
 
-torch::Tensor ReadTensor(InputArchive& archive, const std::string& key,
-                         const std::string& full_key, const std::string& path) {
+torch::Tensor ReadTensor(InputArchive& archive, const std::string& key, const std::string& full_key,
+                         const std::string& path) {
   torch::Tensor value;
   if (!archive.try_read(key, value)) Bad(path, MissingEntry(full_key));
   return value;
@@ -250,8 +253,8 @@ env::NumpyRngState ReadRng(InputArchive& archive, const std::string& key,
 // The learner part; returns the format version.
 std::int64_t ReadLearner(InputArchive& root, Learner& learner, const std::string& path) {
   InputArchive counters = Child(root, "counters", "counters", path);
-  const std::int64_t version = ReadScalar(counters, "format_version", "counters.format_version",
-                                          path);
+  const std::int64_t version =
+      ReadScalar(counters, "format_version", "counters.format_version", path);
   if (version < 1 || version > kCheckpointFormatVersion) {
     Bad(path, "unsupported checkpoint format version " + std::to_string(version));
   }
@@ -290,8 +293,7 @@ void ReadReplay(InputArchive& root, ReplayBuffer& replay, const std::string& pat
 CarriedState ReadResumeParts(InputArchive& root, Learner& learner, const std::string& path) {
   ReadReplay(root, learner.replay(), path);
   InputArchive streams = Child(root, "streams", "streams", path);
-  learner.exploration_rng().set_state(
-      ReadRng(streams, "exploration", "streams.exploration", path));
+  learner.exploration_rng().set_state(ReadRng(streams, "exploration", "streams.exploration", path));
   learner.replay().rng().set_state(ReadRng(streams, "replay", "streams.replay", path));
   InputArchive archive = Child(root, "carried", "carried", path);
   CarriedState carried;
@@ -303,8 +305,8 @@ CarriedState ReadResumeParts(InputArchive& root, Learner& learner, const std::st
 
 void CheckIntegrity(InputArchive& root, std::uint64_t expected, const std::string& path) {
   InputArchive integrity = Child(root, "integrity", "integrity", path);
-  const auto stored = static_cast<std::uint64_t>(
-      ReadScalar(integrity, "checksum", "integrity.checksum", path));
+  const auto stored =
+      static_cast<std::uint64_t>(ReadScalar(integrity, "checksum", "integrity.checksum", path));
   if (stored != expected) Bad(path, "checksum mismatch: the file is corrupted");
 }
 

@@ -57,9 +57,7 @@ void ReplayBuffer::Sample(std::int64_t batch, const BatchOut& out) {
   }
 }
 
-ReplayArrays ReplayBuffer::Storage() {
-  return {obs_, next_obs_, actions_, rewards_, dones_};
-}
+ReplayArrays ReplayBuffer::Storage() { return {obs_, next_obs_, actions_, rewards_, dones_}; }
 
 ConstReplayArrays ReplayBuffer::Storage() const {
   return {obs_, next_obs_, actions_, rewards_, dones_};

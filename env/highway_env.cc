@@ -8,11 +8,11 @@
 
 #include "env/collision.h"
 #include "env/dynamics.h"
-#include "env/state_io.h"
 #include "env/idm.h"
 #include "env/math_util.h"
 #include "env/neighbours.h"
 #include "env/observation.h"
+#include "env/state_io.h"
 
 namespace fullcycle::env {
 namespace {

@@ -33,8 +33,8 @@ std::optional<std::string> Difference(const Json& saved, const Json& current,
     return std::nullopt;
   }
   if (saved == current) return std::nullopt;
-  return (path.empty() ? std::string("the config") : path) + " (saved " + saved.dump() +
-         ", now " + current.dump() + ")";
+  return (path.empty() ? std::string("the config") : path) + " (saved " + saved.dump() + ", now " +
+         current.dump() + ")";
 }
 
 // Reads the digits of `text` from `pos` up to `end_marker`; false unless there are 1 to 18.
@@ -126,9 +126,8 @@ std::vector<CheckpointFile> PrepareRunDir(const RunDir& dir, const ExperimentCon
       ClearRun(dir);
     } else {
       if (const auto diff = FirstConfigDifference(SavedConfig(dir), ExperimentToJson(config))) {
-        throw RunDirError(where + ": holds an unfinished run of another config or seed: " +
-                          *diff + "; use --force to start over or --out to choose another " +
-                          "directory");
+        throw RunDirError(where + ": holds an unfinished run of another config or seed: " + *diff +
+                          "; use --force to start over or --out to choose another " + "directory");
       }
       checkpoints = ListCheckpoints(dir);
     }

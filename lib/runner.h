@@ -13,8 +13,8 @@
 #include "agents/learner.h"
 #include "env/types.h"
 #include "lib/experiment_config.h"
-#include "lib/run_dir.h"
 #include "lib/metrics.h"
+#include "lib/run_dir.h"
 
 namespace fullcycle::lib {
 

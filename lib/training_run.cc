@@ -194,8 +194,8 @@ bool TrainingRun::Resume() {
       TryResume(file);
       Announce(*log_, spdlog::level::info,
                "resuming from update " + std::to_string(learner_.updates_done()) + " (" +
-                   std::to_string(metrics_.episodes_ended()) + " episodes, " +
-                   file.path.string() + ")");
+                   std::to_string(metrics_.episodes_ended()) + " episodes, " + file.path.string() +
+                   ")");
       return true;
     } catch (const std::exception& error) {
       Announce(*log_, spdlog::level::warn,
@@ -232,9 +232,8 @@ void TrainingRun::BeginEpisode(env::ResetResult reset) {
 
 void TrainingRun::Step() {
   if (steps_ >= max_steps_) {
-    throw std::runtime_error(
-        "stopped after " + std::to_string(steps_) +
-        " env steps without finishing the update budget (run.max_env_steps)");
+    throw std::runtime_error("stopped after " + std::to_string(steps_) +
+                             " env steps without finishing the update budget (run.max_env_steps)");
   }
   const int action = ChooseAction();
   env::StepResult result = env_->Step(action);
@@ -275,8 +274,8 @@ void TrainingRun::Store(const env::StepResult& result, int action) {
     stored_obs = acting_obs_.data();
     stored_next_obs = next_acting_obs_.data();
   }
-  learner_.Observe({stored_obs, action, static_cast<float>(result.reward), stored_next_obs,
-                    result.terminated});
+  learner_.Observe(
+      {stored_obs, action, static_cast<float>(result.reward), stored_next_obs, result.terminated});
 }
 
 StepSample TrainingRun::Learn(const env::StepResult& result, int action) {
@@ -326,8 +325,7 @@ void TrainingRun::WriteCheckpoint() {
   if (metrics_.episodes_ended() == last_checkpoint_episodes_) return;  // this one is written
   CheckParameters();
   agents::SyncFile(dir_.Episodes());  // its rows first: a resume truncates to the count
-  const fs::path path =
-      CheckpointPath(dir_, learner_.updates_done(), metrics_.episodes_ended());
+  const fs::path path = CheckpointPath(dir_, learner_.updates_done(), metrics_.episodes_ended());
   agents::SaveResumeCheckpoint(learner_, Carried(), path.string());
   PruneCheckpoints(dir_, config_.run.keep_checkpoints);
   last_checkpoint_updates_ = learner_.updates_done();

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The whole test suite from a fresh clone: installs what is missing, builds (warnings are errors),
 # runs every test, the Slurm sweep test on a local one-node cluster (slurm-wlm, munge) and the
-# Python reading of checkpoints (python3-torch) included.
+# Python reading of checkpoints (python3-torch) included; then the unit tests under the sanitizers.
 # Usage: scripts/test.sh [extra ctest args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,3 +10,12 @@ bash scripts/build.sh ci
 jobs="$(env -u OMP_NUM_THREADS -u OMP_THREAD_LIMIT nproc)"  # nproc follows OMP_NUM_THREADS
 export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 ctest --preset ci -j "$jobs" "$@"
+
+# The unit tests (label "unit": those of env/, agents/ and the attacks' own) once more, built
+# with AddressSanitizer and UBSan: any report fails them. A huge allocation that a damaged
+# checkpoint asks for fails as it does without the sanitizer (bad_alloc, then reported).
+cmake --preset asan >/dev/null
+mapfile -t unit_tests < <(ctest --preset asan -L unit -N | sed -nE 's/^ +Test +#[0-9]+: (.+)$/\1/p')
+cmake --build --preset asan -j "$jobs" --target "${unit_tests[@]}"
+ASAN_OPTIONS=allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+  ctest --preset asan -L unit -j "$jobs"

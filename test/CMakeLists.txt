@@ -63,3 +63,11 @@ foreach(mode kill faults)
       $<TARGET_FILE_DIR:fullcycle-train> ${mode})
   set_tests_properties(resume_${mode}_test PROPERTIES LABELS "resume;slow" TIMEOUT 300)
 endforeach()
+
+# Python's torch reads fullcycle-train's model.pt: the config's network layout, and a torch.nn
+# rebuild acts like the C++ agent (label "python"; skipped without python3-torch).
+add_test(NAME checkpoint_read_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/python/checkpoint_read_test.sh
+    $<TARGET_FILE_DIR:fullcycle-train>)
+set_tests_properties(checkpoint_read_test PROPERTIES
+  LABELS "python;slow" TIMEOUT 300 SKIP_RETURN_CODE 77)

@@ -1,4 +1,6 @@
 # Tests of agents/.
+# Label "unit": run again under the sanitizers by scripts/test.sh (ctest --preset asan -L unit).
+set_property(DIRECTORY APPEND PROPERTY LABELS unit)
 fullcycle_add_test(agent_config_test agent_config_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(replay_buffer_test replay_buffer_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(exploration_test exploration_test.cc LIBS fullcycle_agents)

@@ -6,3 +6,6 @@ fullcycle_add_test(observation_attack_test observation_attack_test.cc LIBS fullc
 # The `attacks:` config section and the runner with attacks; FullCycle end to end.
 fullcycle_add_test(attack_config_test attack_config_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(fullcycle_e2e_test fullcycle_e2e_test.cc LIBS fullcycle_lib)
+# Label "unit": run again under the sanitizers by scripts/test.sh (ctest --preset asan -L unit).
+set_tests_properties(sampling_test reward_capping_test lane_obstacles_test observation_attack_test
+  PROPERTIES LABELS unit)

@@ -1,3 +1,5 @@
+# Label "unit": run again under the sanitizers by scripts/test.sh (ctest --preset asan -L unit).
+set_property(DIRECTORY APPEND PROPERTY LABELS unit)
 fullcycle_add_test(numpy_rng_test numpy_rng_test.cc LIBS fullcycle_env nlohmann_json::nlohmann_json)
 fullcycle_add_test(highway_env_test highway_env_test.cc LIBS fullcycle_env)
 fullcycle_add_test(math_util_test math_util_test.cc LIBS fullcycle_env)

@@ -4,9 +4,9 @@
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>
+#include <string>
 #include <utility>
 #include <vector>
-#include <string>
 
 #include "run_binary.h"
 #include "temp_dir.h"
@@ -61,8 +61,7 @@ TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
   const std::string damaged = dir.File("damaged.pt");
   const std::string middle = model.substr(0, model.size() / 2) + std::string(50, '\x55') +
                              model.substr(model.size() / 2 + 50);
-  for (const auto& [bytes, expected] :
-       std::vector<std::pair<std::string, std::string>>{
+  for (const auto& [bytes, expected] : std::vector<std::pair<std::string, std::string>>{
            {model.substr(0, model.size() / 3), "cannot read the checkpoint"},
            {model.substr(0, 10), "cannot read the checkpoint"},
            {middle, "checksum mismatch"}}) {

@@ -27,8 +27,8 @@ TEST_CASE("checkpoints are listed newest first by episode; others are ignored", 
   for (const auto& [updates, episodes] : {std::pair{900, 95}, {0, 7}, {1000, 120}, {0, 12}}) {
     Touch(CheckpointPath(dir, updates, episodes));
   }
-  for (const char* other : {"update_5_episode_.pt", "update_x_episode_3.pt", "update_1_episode_2.pt.tmp",
-                            "model.pt", "update_1_episode_2.ptx"}) {
+  for (const char* other : {"update_5_episode_.pt", "update_x_episode_3.pt",
+                            "update_1_episode_2.pt.tmp", "model.pt", "update_1_episode_2.ptx"}) {
     Touch(dir.Checkpoints() / other);
   }
   const auto files = ListCheckpoints(dir);
@@ -44,7 +44,7 @@ TEST_CASE("checkpoints are listed newest first by episode; others are ignored", 
   REQUIRE(kept.size() == 2);
   CHECK(kept[1].episodes == 95);
   CHECK(fs::exists(dir.Checkpoints() / "model.pt"));  // not a checkpoint name: left alone
-  PruneCheckpoints(dir, 0);                            // 0 keeps all
+  PruneCheckpoints(dir, 0);                           // 0 keeps all
   CHECK(ListCheckpoints(dir).size() == 2);
 }
 
@@ -74,9 +74,9 @@ TEST_CASE("episodes.csv is cut back to a checkpoint's rows", "[run_dir]") {
   Touch(csv, "a,b\n1,x\n2,\"y\nz\"\n3,w\n4,cut sh");
   CHECK(TruncateCsvRows(csv, 2));
   CHECK(Read(csv) == "a,b\n1,x\n2,\"y\nz\"\n");  // a quoted line break stays inside its row
-  CHECK(TruncateCsvRows(csv, 2));                  // idempotent
-  CHECK_FALSE(TruncateCsvRows(csv, 3));            // fewer rows than asked for
-  Touch(csv, "a,b\n1,x\n2,y");                     // the last row cut short
+  CHECK(TruncateCsvRows(csv, 2));                // idempotent
+  CHECK_FALSE(TruncateCsvRows(csv, 3));          // fewer rows than asked for
+  Touch(csv, "a,b\n1,x\n2,y");                   // the last row cut short
   CHECK_FALSE(TruncateCsvRows(csv, 2));
   CHECK(TruncateCsvRows(csv, 1));
   CHECK(Read(csv) == "a,b\n1,x\n");
