@@ -66,6 +66,12 @@ int main(int argc, char** argv) {
       ->default_val(0.0)
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--out", out, "CSV file (default: print the CSV to stdout)");
+  std::string print_q;
+  app.add_option("--print-q", print_q,
+                 "Instead of episodes: for each row of this CSV file (one observation of obs_size "
+                 "numbers per row, no header) print the online network's Q-values and its greedy "
+                 "action (columns q_0..q_4, greedy_action)")
+      ->check(CLI::ExistingFile);
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-eval"))
     return *code;
 
@@ -79,6 +85,10 @@ int main(int argc, char** argv) {
   }
   options.success_rule = config.run.success_rule;
   try {
+    if (!print_q.empty()) {
+      fullcycle::lib::WriteQValues(config, checkpoint, print_q, out.empty() ? "/dev/stdout" : out);
+      return 0;
+    }
     const auto metrics = fullcycle::lib::EvaluateCheckpoint(config, checkpoint, options);
     WriteMetrics(out.empty() ? "/dev/stdout" : out, metrics);
     if (!out.empty()) {
@@ -88,6 +98,9 @@ int main(int argc, char** argv) {
           config.name.c_str(), metrics.alp, metrics.asp, metrics.rr, metrics.sr,
           metrics.mean_return, static_cast<long long>(metrics.episodes), out.c_str());
     }
+  } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return fullcycle::apps::kExitBadInput;
   } catch (const fullcycle::agents::CheckpointError& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
     return fullcycle::apps::kExitBadInput;

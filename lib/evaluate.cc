@@ -1,18 +1,33 @@
 // Policy evaluation with the paper's metrics.
 #include "lib/evaluate.h"
 
+#include <torch/torch.h>
+
+#include <charconv>
+#include <fstream>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "agents/checkpoint.h"
 #include "env/highway_env.h"
 #include "env/numpy_rng.h"
+#include "lib/csv.h"
 #include "lib/runner.h"
 
 namespace fullcycle::lib {
 namespace {
 
 constexpr std::uint64_t kEvalActionStream = 0x6576616cULL;  // "eval": random actions' stream
+
+float ParseNumber(const std::string& text, const std::string& where) {
+  float value = 0.0f;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size()) {
+    throw std::invalid_argument(where + ": \"" + text + "\" is not a number");
+  }
+  return value;
+}
 
 }  // namespace
 
@@ -70,6 +85,35 @@ RunMetrics EvaluateCheckpoint(const ExperimentConfig& config, const std::string&
   EvaluationOptions with_attacks = options;
   with_attacks.perturb_observation = CombinedObservationHook(attacked, hooks, spec);
   return EvaluatePolicy(learner, *env, with_attacks);
+}
+
+void WriteQValues(const ExperimentConfig& config, const std::string& checkpoint,
+                  const std::string& observations, const std::string& out_path) {
+  const env::EnvSpec spec = env::HighwayEnv(config.env.config).Spec();
+  agents::Learner learner(config.agent, spec.ObsSize(), spec.num_actions, 0);
+  agents::LoadCheckpoint(learner, checkpoint);
+  std::ifstream in(observations);
+  if (!in) throw std::invalid_argument(observations + ": cannot read");
+  std::vector<std::string> columns;
+  for (int a = 0; a < spec.num_actions; ++a) columns.push_back("q_" + std::to_string(a));
+  columns.push_back("greedy_action");
+  CsvWriter csv(out_path, columns);
+  std::vector<std::string> cells;
+  for (std::int64_t row = 1; ReadCsvRecord(in, cells); ++row) {
+    const std::string where = observations + ": row " + std::to_string(row);
+    if (static_cast<int>(cells.size()) != spec.ObsSize()) {
+      throw std::invalid_argument(where + ": " + std::to_string(cells.size()) +
+                                  " values, expected " + std::to_string(spec.ObsSize()));
+    }
+    torch::Tensor obs = torch::empty({1, spec.ObsSize()}, torch::kFloat);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      obs[0][static_cast<std::int64_t>(i)] = ParseNumber(cells[i], where);
+    }
+    const torch::Tensor q = learner.QValues(obs).detach();
+    for (int a = 0; a < spec.num_actions; ++a) csv.Add(static_cast<double>(q[0][a].item<float>()));
+    csv.Add(static_cast<std::int64_t>(learner.GreedyAction(obs.data_ptr<float>())));
+    csv.EndRow();
+  }
 }
 
 }  // namespace fullcycle::lib

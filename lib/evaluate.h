@@ -34,4 +34,11 @@ RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env,
 RunMetrics EvaluateCheckpoint(const ExperimentConfig& config, const std::string& checkpoint,
                               const EvaluationOptions& options);
 
+// Loads `checkpoint` as EvaluateCheckpoint does and writes to `out_path`, for each observation in
+// the CSV file `observations` (rows of obs_size numbers, no header), the online network's
+// Q-values and the greedy action: q_0,...,q_{n-1},greedy_action. Throws std::invalid_argument
+// naming the file and row for a bad row.
+void WriteQValues(const ExperimentConfig& config, const std::string& checkpoint,
+                  const std::string& observations, const std::string& out_path);
+
 }  // namespace fullcycle::lib

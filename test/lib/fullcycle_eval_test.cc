@@ -74,6 +74,29 @@ TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
     CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
   }
 
+  // --print-q: the Q-values and greedy action of each observation row; a bad row is bad input.
+  const std::string observations = dir.File("obs.csv");
+  {
+    std::ofstream rows(observations, std::ios::trunc);
+    for (const char* value : {"0.1", "-0.4"}) {
+      for (int i = 0; i < 25; ++i) rows << (i ? "," : "") << value;
+      rows << "\n";
+    }
+  }
+  const testing::RunResult q = testing::RunBinary(
+      FULLCYCLE_EVAL_BINARY, dir,
+      {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--print-q", observations});
+  INFO(q.err);
+  REQUIRE(q.exit_code == 0);
+  CHECK(q.out.rfind("q_0,q_1,q_2,q_3,q_4,greedy_action\n", 0) == 0);
+  CHECK(std::count(q.out.begin(), q.out.end(), '\n') == 3);
+  std::ofstream(observations, std::ios::trunc) << "1,2\n";
+  const testing::RunResult short_row = testing::RunBinary(
+      FULLCYCLE_EVAL_BINARY, dir,
+      {"--checkpoint", checkpoint, "--config", "smoke.yaml", "--print-q", observations});
+  CHECK(short_row.exit_code == 2);
+  CHECK_THAT(short_row.err, Contains("obs.csv: row 1: 2 values, expected 25"));
+
   // A count that is no positive integer says what is expected.
   const testing::RunResult zero =
       testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir,
