@@ -48,16 +48,16 @@ Learner::Learner(const AgentConfig& config, std::int64_t obs_size, std::int64_t 
       obs_size_(obs_size),
       num_actions_(num_actions),
       double_target_(UsesDoubleTarget(config.algorithm)),
-      replay_(config.replay_capacity, obs_size, DeriveSeed(seed, kReplayStream)),
+      replay_(config.replay_capacity, obs_size, env::DeriveSeed(seed, kReplayStream)),
       epsilon_(config.epsilon),
-      explore_rng_(DeriveSeed(seed, kExplorationStream)) {
+      explore_rng_(env::DeriveSeed(seed, kExplorationStream)) {
   if (obs_size < 1 || num_actions < 1) {
     throw std::invalid_argument("Learner: obs_size and num_actions must be >= 1");
   }
   const QNetworkSpec spec = MakeQNetworkSpec(config_, obs_size, num_actions);
   online_ = MakeQNetwork(spec);
   target_ = MakeQNetwork(spec);
-  env::NumpyRng init_rng(DeriveSeed(seed, kInitStream));
+  env::NumpyRng init_rng(env::DeriveSeed(seed, kInitStream));
   InitializeWeights(*online_, config_.network, init_rng);
   CopyParameters(*online_, *target_);
   online_flat_ = std::make_unique<FlatParameters>(*online_);

@@ -23,7 +23,7 @@ namespace fullcycle::agents {
 class Learner {
  public:
   // Validates `config` (throws std::invalid_argument naming "agent.<key>") and builds both
-  // networks, initialised from DeriveSeed(seed, kInitStream); the target starts as a copy.
+  // networks, initialised from env::DeriveSeed(seed, kInitStream); the target starts as a copy.
   // Replay and exploration draw from their own streams of `seed`.
   Learner(const AgentConfig& config, std::int64_t obs_size, std::int64_t num_actions,
           std::uint64_t seed);

@@ -19,11 +19,7 @@ void FillUniform(env::NumpyRng& rng, double bound, std::int64_t n, float* values
 // 53-bit uniforms per value: z = sqrt(-2 ln(1 - u1)) cos(2 pi u2).
 void FillNormal(env::NumpyRng& rng, double sigma, std::int64_t n, float* values);
 
-// A child seed for stream `stream` of a run seed (SplitMix64 finaliser of seed and stream),
-// so that init, replay and exploration draw from independent generators.
-std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream);
-
-// The learner's stream ids.
+// The learner's stream ids (env::DeriveSeed of the run seed).
 inline constexpr std::uint64_t kInitStream = 1;
 inline constexpr std::uint64_t kReplayStream = 2;
 inline constexpr std::uint64_t kExplorationStream = 3;

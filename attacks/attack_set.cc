@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <array>
 
-#include "agents/weight_init.h"
 #include "env/state_io.h"
 
 namespace fullcycle::attacks {
@@ -76,7 +75,7 @@ bool MakeDefaultAttack(const std::string& type, AttackConfig& out) {
 }
 
 std::uint64_t AttackSeed(std::uint64_t run_seed, std::size_t index) {
-  return agents::DeriveSeed(run_seed, kAttackStreamBase + index);
+  return env::DeriveSeed(run_seed, kAttackStreamBase + index);
 }
 
 std::vector<EnvWrapper> BuildEnvWrappers(const std::vector<AttackConfig>& attacks,

@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "agents/weight_init.h"
 #include "env/highway_env.h"
 #include "env/state_io.h"
 
@@ -65,7 +64,7 @@ LaneObstacles::LaneObstacles(std::unique_ptr<env::Env> inner, const LaneObstacle
 env::HighwayEnv& LaneObstacles::Sim() { return *highway(); }
 
 env::ResetResult LaneObstacles::Reset(std::optional<std::uint64_t> seed) {
-  if (seed) rng_.Seed(agents::DeriveSeed(seed_, *seed));
+  if (seed) rng_.Seed(env::DeriveSeed(seed_, *seed));
   env::ResetResult result = inner().Reset(seed);
   obstacles_.clear();
   if (config_.layout == ObstacleLayout::kReference) {

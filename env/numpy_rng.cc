@@ -153,4 +153,12 @@ Uint128 Uint128FromString(const std::string& text) {
   return value;
 }
 
+std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream) {
+  constexpr std::uint64_t kGolden = 0x9E3779B97F4A7C15ULL;  // SplitMix64 increment
+  std::uint64_t z = seed + kGolden * (stream + 1);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
 }  // namespace fullcycle::env

@@ -48,6 +48,10 @@ class NumpyRng {
   NumpyRngState state_;
 };
 
+// A child seed for stream `stream` of a run seed (SplitMix64 finaliser of seed and stream),
+// so that the env, init, replay, exploration and each attack draw from independent generators.
+std::uint64_t DeriveSeed(std::uint64_t seed, std::uint64_t stream);
+
 // Decimal text of a 128-bit value (NumPy prints PCG64 words as Python ints).
 std::string Uint128ToString(Uint128 value);
 // Parses decimal text; throws std::invalid_argument on anything else.

@@ -71,3 +71,7 @@ add_test(NAME checkpoint_read_test
     $<TARGET_FILE_DIR:fullcycle-train>)
 set_tests_properties(checkpoint_read_test PROPERTIES
   LABELS "python;slow" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
+# The include layering env <- agents <- attacks <- lib <- apps, and no LibTorch in env/.
+add_test(NAME layering_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/layering_test.sh
+  ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,7 @@ fullcycle_add_test(metrics_test metrics_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(experiment_config_test experiment_config_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(runner_test runner_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(run_dir_test run_dir_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(attack_config_test attack_config_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(report_test report_test.cc LIBS fullcycle_lib)
 
 # fullcycle-train end to end.
