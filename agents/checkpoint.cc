@@ -6,6 +6,8 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "agents/atomic_file.h"
 
@@ -310,14 +312,65 @@ void CheckIntegrity(InputArchive& root, std::uint64_t expected, const std::strin
   if (stored != expected) Bad(path, "checksum mismatch: the file is corrupted");
 }
 
+std::uint64_t LittleEndian(const std::string& bytes, std::size_t at, int width) {
+  std::uint64_t value = 0;
+  for (int i = width - 1; i >= 0; --i) {
+    value = (value << 8) | static_cast<unsigned char>(bytes[at + static_cast<std::size_t>(i)]);
+  }
+  return value;
+}
+
+// The zip directory's sizes and offsets lie within the file: LibTorch allocates what a record's
+// size field says before reading it, so a damaged field would ask for gigabytes.
+void CheckZipDirectory(const std::string& bytes, const std::string& path) {
+  constexpr std::size_t kEndRecord = 22;  // end of central directory record, without comment
+  const std::size_t size = bytes.size();
+  std::size_t end = std::string::npos;
+  for (std::size_t at = size >= kEndRecord ? size - kEndRecord + 1 : 0; at-- > 0;) {
+    if (LittleEndian(bytes, at, 4) == 0x06054b50) {
+      end = at;
+      break;
+    }
+    if (size - at > kEndRecord + 0xFFFF) break;
+  }
+  if (end == std::string::npos) Bad(path, "not a checkpoint (no zip directory)");
+  std::size_t at = LittleEndian(bytes, end + 16, 4);  // start of the central directory
+  const std::uint64_t entries = LittleEndian(bytes, end + 10, 2);
+  for (std::uint64_t i = 0; i < entries; ++i) {
+    if (at + 46 > end || LittleEndian(bytes, at, 4) != 0x02014b50) {
+      Bad(path, "damaged zip directory: the checkpoint file is corrupted");
+    }
+    const std::uint64_t compressed = LittleEndian(bytes, at + 20, 4);
+    const std::uint64_t uncompressed = LittleEndian(bytes, at + 24, 4);
+    const std::uint64_t offset = LittleEndian(bytes, at + 42, 4);
+    // 0xFFFFFFFF: the value is in the zip64 extra field; the record's bounds are checked there.
+    for (const std::uint64_t value : {compressed, uncompressed, offset}) {
+      if (value != 0xFFFFFFFFu && value > size) {
+        Bad(path, "damaged zip directory: the checkpoint file is corrupted");
+      }
+    }
+    at += 46 + LittleEndian(bytes, at + 28, 2) + LittleEndian(bytes, at + 30, 2) +
+          LittleEndian(bytes, at + 32, 2);
+  }
+}
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (!in.good() && !in.eof()) Bad(path, "cannot read the checkpoint file");
+  return bytes;
+}
+
 // Runs `load` on the opened archive, turning LibTorch's errors into one-line CheckpointErrors.
 template <typename Load>
 auto WithArchive(const std::string& path, Load load) {
   std::error_code error;
   if (!std::filesystem::is_regular_file(path, error)) Bad(path, "no such checkpoint file");
+  const std::string bytes = ReadFile(path);
+  CheckZipDirectory(bytes, path);
   try {
     InputArchive root;
-    root.load_from(path);
+    root.load_from(bytes.data(), bytes.size());
     return load(root);
   } catch (const CheckpointError&) {
     throw;

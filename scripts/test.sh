@@ -12,10 +12,12 @@ export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1
 ctest --preset ci -j "$jobs" "$@"
 
 # The unit tests (label "unit": those of env/, agents/ and the attacks' own) once more, built
-# with AddressSanitizer and UBSan: any report fails them. A huge allocation that a damaged
-# checkpoint asks for fails as it does without the sanitizer (bad_alloc, then reported).
+# with AddressSanitizer and UBSan: any report fails them. Not checkpoint_fuzz_test: one of its
+# damaged files makes LibTorch's reader ask operator new for 30 GB, which ASan answers by
+# aborting (without it the request throws bad_alloc and the file is reported as damaged).
 cmake --preset asan >/dev/null
-mapfile -t unit_tests < <(ctest --preset asan -L unit -N | sed -nE 's/^ +Test +#[0-9]+: (.+)$/\1/p')
+skip='^checkpoint_fuzz_test$'
+mapfile -t unit_tests < <(ctest --preset asan -L unit -E "$skip" -N |
+  sed -nE 's/^ +Test +#[0-9]+: (.+)$/\1/p')
 cmake --build --preset asan -j "$jobs" --target "${unit_tests[@]}"
-ASAN_OPTIONS=allocator_may_return_null=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --preset asan -L unit -j "$jobs"
+UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ctest --preset asan -L unit -E "$skip" -j "$jobs"
