@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <system_error>
 
@@ -92,6 +93,36 @@ std::optional<double> ParseDouble(std::string_view text) {
   return value;
 }
 
+// The length of the UTF-8 sequence that starts at text[i], or 0 if none does.
+std::size_t Utf8Length(std::string_view text, std::size_t i) {
+  const auto lead = static_cast<unsigned char>(text[i]);
+  const std::size_t length = lead < 0x80           ? 1
+                             : (lead >> 5) == 0x6  ? 2
+                             : (lead >> 4) == 0xe  ? 3
+                             : (lead >> 3) == 0x1e ? 4
+                                                   : 0;
+  if (length == 0 || i + length > text.size()) return 0;
+  for (std::size_t k = 1; k < length; ++k) {
+    if ((static_cast<unsigned char>(text[i + k]) & 0xc0) != 0x80) return 0;
+  }
+  return length;
+}
+
+// The longest scalar DescribeYaml quotes whole [bytes].
+constexpr std::size_t kMaxDescribedBytes = 60;
+
+// `text` cut after kMaxDescribedBytes (at a character boundary), marked with "...".
+std::string Shortened(const std::string& text) {
+  if (text.size() <= kMaxDescribedBytes) return text;
+  std::size_t end = 0;
+  while (end < text.size()) {
+    const std::size_t length = std::max<std::size_t>(Utf8Length(text, end), 1);
+    if (end + length > kMaxDescribedBytes) break;
+    end += length;
+  }
+  return text.substr(0, end) + "...";
+}
+
 void EmitJson(YAML::Emitter& out, const Json& value) {
   switch (value.type()) {
     case Json::value_t::object:
@@ -130,6 +161,33 @@ void EmitJson(YAML::Emitter& out, const Json& value) {
 
 }  // namespace
 
+std::string OneLine(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto byte = static_cast<unsigned char>(text[i]);
+    const std::size_t length = Utf8Length(text, i);
+    if (length > 1 || (length == 1 && byte >= 0x20 && byte != 0x7f)) {
+      out.append(text.substr(i, length));
+      i += length;
+      continue;
+    }
+    if (byte == '\n') {
+      out += "\\n";
+    } else if (byte == '\r') {
+      out += "\\r";
+    } else if (byte == '\t') {
+      out += "\\t";
+    } else {
+      char escape[8];
+      std::snprintf(escape, sizeof escape, "\\x%02x", byte);
+      out += escape;
+    }
+    ++i;
+  }
+  return out;
+}
+
 YamlPath YamlPath::Child(std::string_view key) const {
   return YamlPath(file_, path_.empty() ? std::string(key) : path_ + "." + std::string(key));
 }
@@ -153,8 +211,8 @@ std::string DescribeYaml(const YAML::Node& node) {
   if (node.IsNull()) return "null";
   if (node.IsSequence()) return "a list";
   if (node.IsMap()) return "a mapping";
-  if (IsPlainScalar(node)) return node.Scalar();
-  return "the string \"" + node.Scalar() + "\"";
+  if (IsPlainScalar(node)) return Shortened(node.Scalar());
+  return "the string \"" + Shortened(node.Scalar()) + "\"";
 }
 
 void RequireSequence(const YAML::Node& node, const YamlPath& path,

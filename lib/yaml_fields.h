@@ -20,10 +20,14 @@
 
 namespace fullcycle::lib {
 
-// Bad configuration input. The message reads `<file>: <key.path>: <problem>`.
+// `text` on one line: control characters and bytes that are not UTF-8 become escapes (\n, \t,
+// \x01), so that a message quoting a value (a key with a newline, binary garbage) stays one line.
+std::string OneLine(std::string_view text);
+
+// Bad configuration input. The message reads `<file>: <key.path>: <problem>`, on one line.
 class ConfigError : public env::ConfigError {
  public:
-  using env::ConfigError::ConfigError;
+  explicit ConfigError(const std::string& message) : env::ConfigError(OneLine(message)) {}
 };
 
 // Where a YAML value sits: the file and its dotted key path, for error messages.
@@ -46,7 +50,8 @@ class YamlPath {
 
 // "a, b, c".
 std::string JoinNames(const std::vector<std::string>& names);
-// A short description of a YAML value for messages: `2.5`, `the string "5"`, `a list`, `null`.
+// A short description of a YAML value for messages: `2.5`, `the string "5"`, `a list`, `null`
+// (a long scalar cut to its first 60 bytes).
 std::string DescribeYaml(const YAML::Node& node);
 
 // Conversion of one C++ type from YAML (type-checked) and to JSON. Specialise for new types.
