@@ -61,6 +61,13 @@ class Checker {
   void AtLeast(std::string_view key, int value, int low) const {
     if (value < low) Fail(key, "must be >= " + Num(low) + ", got " + Num(value));
   }
+  // In [low, high]: the lower bound as AtLeast says it, the upper one with the whole range.
+  void InRange(std::string_view key, int value, int low, int high) const {
+    AtLeast(key, value, low);
+    if (value > high) {
+      Fail(key, "must be in [" + Num(low) + ", " + Num(high) + "], got " + Num(value));
+    }
+  }
   void Positive(std::string_view key, double value) const {
     Finite(key, value);
     if (!(value > 0.0)) Fail(key, "must be > 0, got " + Num(value));
@@ -103,7 +110,8 @@ class Checker {
 };
 
 void ValidateObservation(const ObservationConfig& obs, const Checker& check) {
-  check.AtLeast("observation.vehicles_count", obs.vehicles_count, kMinObservedVehicles);
+  check.InRange("observation.vehicles_count", obs.vehicles_count, kMinObservedVehicles,
+                kMaxObservedVehicles);
   if (obs.features.empty()) {
     check.Fail("observation.features", "must list at least one of: " + Join(FeatureNames()));
   }
@@ -208,9 +216,9 @@ HighwayConfig PresetConfig(std::string_view preset) {
 
 void Validate(const HighwayConfig& config, std::string_view where) {
   const Checker check(where);
-  check.AtLeast("lanes_count", config.lanes_count, 1);
-  check.AtLeast("vehicles_count", config.vehicles_count, 0);
-  check.AtLeast("simulation_frequency", config.simulation_frequency, 1);
+  check.InRange("lanes_count", config.lanes_count, 1, kMaxLanes);
+  check.InRange("vehicles_count", config.vehicles_count, 0, kMaxVehicles);
+  check.InRange("simulation_frequency", config.simulation_frequency, 1, kMaxSimulationFrequency);
   check.AtLeast("policy_frequency", config.policy_frequency, 1);
   if (config.policy_frequency > config.simulation_frequency) {
     check.Fail("policy_frequency", "must be <= simulation_frequency (" +
@@ -218,6 +226,10 @@ void Validate(const HighwayConfig& config, std::string_view where) {
                                        Num(config.policy_frequency));
   }
   check.Positive("duration", config.duration);
+  if (config.duration > kMaxDuration) {
+    check.Fail("duration",
+               "must be in (0, " + Num(kMaxDuration) + "] s, got " + Num(config.duration));
+  }
   check.Positive("ego_spacing", config.ego_spacing);
   check.Positive("vehicles_density", config.vehicles_density);
   if (config.initial_lane_id &&

@@ -88,6 +88,15 @@ const std::vector<std::string>& PresetNames();
 // Defaults of a registered env id. Throws ConfigError naming the valid presets.
 HighwayConfig PresetConfig(std::string_view preset);
 
+// Upper bounds of the sizes a config sets. Far beyond any road highway-env models (the paper's
+// has 5 lanes and 19 vehicles at 10 Hz), they keep a reset, a step and an observation bounded:
+// at all of them at once a reset takes about 1 ms and a step 0.2 s.
+inline constexpr int kMaxLanes = 20;
+inline constexpr int kMaxVehicles = 1000;             // traffic vehicles
+inline constexpr int kMaxSimulationFrequency = 1000;  // [Hz] frames per second
+inline constexpr double kMaxDuration = 86400.0;       // [s] one day
+inline constexpr int kMaxObservedVehicles = 1000;     // observation rows
+
 // Checks ranges and cross-field rules; throws ConfigError naming the key (prefixed by `where`).
 void Validate(const HighwayConfig& config, std::string_view where = "env");
 

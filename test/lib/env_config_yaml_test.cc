@@ -249,6 +249,12 @@ TEST_CASE("out-of-range values name the key and the allowed range", "[config]") 
       {"ego_target_speeds: [20, 3e6]",
        "env.ego_target_speeds: must be within +-1e+06 m/s, got 3e+06"},
       {"spawn_spacing_base: .nan", "env.spawn_spacing_base: must be a finite number, got nan"},
+      {"lanes_count: 21", "env.lanes_count: must be in [1, 20], got 21"},
+      {"vehicles_count: 100000", "env.vehicles_count: must be in [0, 1000], got 100000"},
+      {"simulation_frequency: 1001", "env.simulation_frequency: must be in [1, 1000], got 1001"},
+      {"duration: 86401", "env.duration: must be in (0, 86400] s, got 86401"},
+      {"observation: {vehicles_count: 1001}",
+       "env.observation.vehicles_count: must be in [2, 1000], got 1001"},
       {"reward_function: capped",
        "env.reward_function: unknown value \"capped\"; allowed: highway_env, reference"},
       {"reward_function: reference\ncollision_reward: 1\nhigh_speed_reward: 0.5",
@@ -265,6 +271,8 @@ TEST_CASE("out-of-range values name the key and the allowed range", "[config]") 
                 "traffic_spawn_speed: 0\nego_target_speeds: [25]") == "");
   CHECK(ErrorOf("traffic_spawn_speed: 1e6\nspeed_limit: 1e6\nego_initial_speed: -1e6\n"
                 "ego_target_speeds: [-1e6, 1e6]") == "");
+  CHECK(ErrorOf("lanes_count: 20\nvehicles_count: 1000\nsimulation_frequency: 1000\n"
+                "duration: 86400\nobservation: {vehicles_count: 1000}") == "");
 }
 
 TEST_CASE("the effective config round-trips through YAML text", "[config]") {
