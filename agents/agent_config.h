@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -138,9 +139,23 @@ struct AgentConfig {
   ExplorationConfig epsilon;
 };
 
+// Upper bounds of the sizes a config sets: far beyond the paper's (two layers of 1024, batches
+// of 20, 4,000 transitions, 200,000 updates), they keep a learner's memory and an update's time
+// bounded (see CheckAgentFitsObservation for the limits that depend on the observation).
+inline constexpr std::size_t kMaxHiddenLayers = 8;              // per list (hidden, stream_hidden)
+inline constexpr std::int64_t kMaxLayerWidth = 4096;            // [units]
+inline constexpr std::int64_t kMaxBatchSize = 4096;             // [transitions]
+inline constexpr std::int64_t kMaxReplayCapacity = 10'000'000;  // [transitions]
+inline constexpr std::int64_t kMaxUpdates = 1'000'000'000'000;  // [updates]
+
 // Throws std::invalid_argument naming the key path below `where` (e.g. "agent.lr: must be > 0")
 // on the first bad field, with the allowed values or range.
 void Validate(const AgentConfig& config, std::string_view where);
+
+// The number of parameters (weights and biases) of the config's Q-network for `obs_size` inputs
+// and `num_actions` outputs (what the Learner builds; the target network is as large again).
+std::int64_t QNetworkParameterCount(const AgentConfig& config, std::int64_t obs_size,
+                                    std::int64_t num_actions);
 
 // Whether the algorithm uses the dueling network.
 constexpr bool UsesDuelingNetwork(Algorithm algorithm) {

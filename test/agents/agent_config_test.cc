@@ -1,9 +1,13 @@
 // AgentConfig: defaults are the authors', validation names the key path, enum tables round-trip.
 #include "agents/agent_config.h"
 
-#include <catch2/catch.hpp>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <vector>
+
+#include "agents/q_network.h"
+#include "test/agents/torch_catch.h"  // after the torch headers: Catch2's CHECK, not glog's
 
 namespace fullcycle::agents {
 namespace {
@@ -91,6 +95,22 @@ TEST_CASE("Validate names the key path and the rule", "[config]") {
     config.loss = static_cast<LossKind>(7);
     CHECK(ErrorOf(config) == "agent.loss: must be one of mse | huber");
   }
+  SECTION("sizes beyond the bounds") {
+    config.network.hidden = {64, 5000};
+    CHECK(ErrorOf(config) ==
+          "agent.network.hidden: entry 1 is 5000; every width must be in [1, 4096]");
+    config.network.hidden = std::vector<std::int64_t>(9, 8);
+    CHECK(ErrorOf(config) == "agent.network.hidden: at most 8 layers, got 9");
+    config.network.hidden = {64};
+    config.batch_size = 5000;
+    CHECK(ErrorOf(config) == "agent.batch_size: must be in [1, 4096], got 5000");
+    config.batch_size = 20;
+    config.replay_capacity = 10'000'001;
+    CHECK(ErrorOf(config) == "agent.replay_capacity: must be in [20, 10000000], got 10000001");
+    config.replay_capacity = 4000;
+    config.updates = 1'000'000'000'001;
+    CHECK(ErrorOf(config) == "agent.updates: must be in [0, 1000000000000], got 1000000000001");
+  }
   SECTION("shared trunk without layers") {
     config.algorithm = Algorithm::kDuelingDqn;
     config.network.dueling_layout = DuelingLayout::kSharedTrunk;
@@ -112,6 +132,34 @@ TEST_CASE("enum tables round-trip and list the allowed names", "[config]") {
   CHECK(EnumFromName(kActivationNames, "tanh") == Activation::kTanh);
   CHECK(EnumFromName(kTargetUpdateNames, "hard") == TargetUpdateKind::kHard);
   CHECK(EnumFromName(kLossNames, "huber") == LossKind::kHuber);
+}
+
+TEST_CASE("the parameter count is that of the network the learner builds", "[config]") {
+  struct Case {
+    Algorithm algorithm;
+    DuelingLayout layout;
+    std::vector<std::int64_t> hidden;
+    std::vector<std::int64_t> stream_hidden;
+  };
+  const std::vector<Case> cases = {
+      {Algorithm::kDqn, DuelingLayout::kSeparateStreams, {1024, 1024}, {1024}},
+      {Algorithm::kDoubleDqn, DuelingLayout::kSeparateStreams, {}, {}},
+      {Algorithm::kDuelingDqn, DuelingLayout::kSeparateStreams, {64, 32}, {48}},
+      {Algorithm::kDuelingDqn, DuelingLayout::kSeparateStreams, {64}, {}},
+      {Algorithm::kDuelingDqn, DuelingLayout::kSharedTrunk, {64, 32}, {16, 8}},
+  };
+  for (const Case& c : cases) {
+    AgentConfig config;
+    config.algorithm = c.algorithm;
+    config.network.dueling_layout = c.layout;
+    config.network.hidden = c.hidden;
+    config.network.stream_hidden = c.stream_hidden;
+    const auto network = MakeQNetwork(MakeQNetworkSpec(config, 20, 5));
+    std::int64_t parameters = 0;
+    for (const auto& tensor : network->parameters()) parameters += tensor.numel();
+    INFO(EnumToName(kAlgorithmNames, c.algorithm));
+    CHECK(QNetworkParameterCount(config, 20, 5) == parameters);
+  }
 }
 
 }  // namespace
