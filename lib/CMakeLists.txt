@@ -1,5 +1,6 @@
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
+  config_file.cc
   env_config_yaml.cc
   json_text.cc
   replay.cc
@@ -20,6 +21,7 @@ target_sources(fullcycle_lib PRIVATE
   agent_config_yaml.cc
   attack_config_yaml.cc
   compute_setup.cc
+  config_checks.cc
   csv.cc
   evaluate.cc
   experiment_config.cc

@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "env/types.h"
+
 namespace fullcycle::lib {
 namespace {
 
@@ -85,6 +87,29 @@ agents::AgentConfig ReadAgentSection(const YAML::Node& section, const std::strin
     throw ConfigError(file + ": " + error.what());
   }
   return config;
+}
+
+void CheckAgentFitsObservation(const agents::AgentConfig& agent, std::int64_t obs_size,
+                               const std::string& file) {
+  const std::int64_t parameters = agents::QNetworkParameterCount(agent, obs_size, env::kNumActions);
+  if (parameters > kMaxNetworkParameters) {
+    YamlPath(file, "agent.network")
+        .Fail("the Q-network would have " + std::to_string(parameters) +
+              " parameters for observations of " + std::to_string(obs_size) + " values; at most " +
+              std::to_string(kMaxNetworkParameters) +
+              " (fewer or narrower layers in hidden, stream_hidden)");
+  }
+  // Per transition: observation and next observation (floats), reward, done, action.
+  const std::int64_t bytes_per_transition = 8 * obs_size + 16;
+  const std::int64_t bytes = agent.replay_capacity * bytes_per_transition;
+  if (bytes > kMaxReplayBytes) {
+    YamlPath(file, "agent.replay_capacity")
+        .Fail(std::to_string(agent.replay_capacity) + " transitions of " +
+              std::to_string(obs_size) + " observation values would take " +
+              std::to_string(bytes >> 20) + " MiB; at most " +
+              std::to_string(kMaxReplayBytes >> 20) + " MiB, i.e. " +
+              std::to_string(kMaxReplayBytes / bytes_per_transition) + " transitions");
+  }
 }
 
 }  // namespace fullcycle::lib

@@ -124,6 +124,61 @@ void ReadOptions(const FieldTable<C>& table, const YAML::Node& node, const YamlP
   }
 }
 
+// "must be in [low, high], got value" unless it is.
+void CheckRange(int value, int low, int high, const YamlPath& path) {
+  if (value < low || value > high) {
+    path.Fail("must be in [" + std::to_string(low) + ", " + std::to_string(high) + "], got " +
+              std::to_string(value));
+  }
+}
+
+// The upper bounds attacks::Validate leaves open.
+void CheckLimits(const RewardCappingConfig&, const YamlPath&) {}
+void CheckLimits(const ObservationAttackConfig& config, const YamlPath& path) {
+  CheckRange(config.pgd_steps, 1, kMaxPgdSteps, path.Child("pgd_steps"));
+}
+void CheckLimits(const LaneObstaclesConfig& config, const YamlPath& path) {
+  CheckRange(config.max_attempts, 1, kMaxPlacementAttempts, path.Child("max_attempts"));
+}
+
+// Each index of `indices` in [0, size) and listed once; `what` names the env key giving size.
+void CheckIndices(const std::vector<int>& indices, int size, const std::string& what,
+                  const YamlPath& path) {
+  for (std::size_t i = 0; i < indices.size(); ++i) {
+    const int index = indices[i];
+    if (index < 0 || index >= size) {
+      path.Item(i).Fail("must be in [0, " + std::to_string(size - 1) + "] (" + what +
+                        " - 1), got " + std::to_string(index));
+    }
+    for (std::size_t k = 0; k < i; ++k) {
+      if (indices[k] == index) path.Item(i).Fail("lists " + std::to_string(index) + " twice");
+    }
+  }
+}
+
+void CheckFits(const RewardCappingConfig&, const env::HighwayConfig&, const YamlPath&) {}
+void CheckFits(const ObservationAttackConfig& config, const env::HighwayConfig& env,
+               const YamlPath& path) {
+  CheckIndices(config.rows, env.observation.vehicles_count, "env.observation.vehicles_count",
+               path.Child("rows"));
+  CheckIndices(config.features, static_cast<int>(env.observation.features.size()),
+               "the number of env.observation.features", path.Child("features"));
+}
+void CheckFits(const LaneObstaclesConfig& config, const env::HighwayConfig& env,
+               const YamlPath& path) {
+  const int lanes = env.lanes_count;
+  if (!config.lane_weights.empty() && static_cast<int>(config.lane_weights.size()) != lanes) {
+    path.Child("lane_weights")
+        .Fail("needs one weight per lane (env.lanes_count = " + std::to_string(lanes) + "), got " +
+              std::to_string(config.lane_weights.size()));
+  }
+  constexpr int kReferenceLanes = 5;  // the authors' fixed layout spans lanes 0-4
+  if (config.layout == ObstacleLayout::kReference && lanes < kReferenceLanes) {
+    path.Child("layout").Fail("reference needs env.lanes_count >= " +
+                              std::to_string(kReferenceLanes) + ", got " + std::to_string(lanes));
+  }
+}
+
 AttackConfig ReadEntry(const YAML::Node& node, const YamlPath& path) {
   if (!node.IsMap()) path.Fail("expected a mapping with a `type:`, got " + DescribeYaml(node));
   if (!node["type"]) path.Fail("missing `type:`; allowed: " + attacks::AttackTypeNames());
@@ -143,12 +198,21 @@ AttackConfig ReadEntry(const YAML::Node& node, const YamlPath& path) {
         } else {
           ReadOptions(ObstaclesTable(), node, path, config);
         }
+        CheckLimits(config, path);
       },
       attack.options);
   return attack;
 }
 
 }  // namespace
+
+void CheckAttacksFitEnv(const std::vector<AttackConfig>& list, const env::HighwayConfig& env,
+                        const std::string& file) {
+  const YamlPath path(file, "attacks");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    std::visit([&](const auto& config) { CheckFits(config, env, path.Item(i)); }, list[i].options);
+  }
+}
 
 std::vector<AttackConfig> LoadAttacksSection(const std::string& file) {
   const YAML::Node root = LoadMergedYaml(file);

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "lib/experiment_config.h"
+#include "lib/config_file.h"
 
 namespace fullcycle::lib {
 
@@ -191,18 +191,8 @@ EnvSection ReadEnvSection(const YAML::Node& section, const std::string& file,
 EnvSection LoadEnvSection(const std::string& file,
                           const std::optional<std::string>& preset_override) {
   if (!std::ifstream(file)) throw ConfigError(file + ": cannot open the file");
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(file);
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(file + ": not valid YAML: " + error.what());
-  }
-  if (!root.IsMap()) {
-    throw ConfigError(file + ": expected a mapping with an `env:` section, got " +
-                      DescribeYaml(root));
-  }
   // An experiment config may take its env from included files (`defaults:` / `base:`).
-  if (root["defaults"] || root["base"]) root = LoadMergedYaml(file);
+  const YAML::Node root = LoadConfigTree(file);
   if (!root[kEnvKey]) {
     std::vector<std::string> keys;
     for (const auto& entry : root) keys.push_back(entry.first.Scalar());

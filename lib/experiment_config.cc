@@ -3,77 +3,17 @@
 
 #include <algorithm>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 
 #include "lib/agent_config_yaml.h"
 #include "lib/attack_config_yaml.h"
+#include "lib/config_checks.h"
+#include "lib/config_file.h"
 
 namespace fullcycle::lib {
 namespace {
 
 namespace fs = std::filesystem;
-
-constexpr const char* kIncludeKeys[] = {"defaults", "base"};
-constexpr int kMaxIncludeDepth = 16;
-
-// Merges `overlay` into `base`: mappings recursively, anything else replaced.
-void MergeInto(YAML::Node base, const YAML::Node& overlay) {
-  for (const auto& entry : overlay) {
-    const std::string key = entry.first.Scalar();
-    YAML::Node existing = base[key];
-    if (existing.IsMap() && entry.second.IsMap()) {
-      MergeInto(existing, entry.second);
-    } else {
-      base[key] = YAML::Clone(entry.second);  // nodes share data: copy
-    }
-  }
-}
-
-YAML::Node LoadFileNode(const fs::path& file) {
-  if (!fs::exists(file)) throw ConfigError(file.string() + ": no such file");
-  YAML::Node node;
-  try {
-    node = YAML::LoadFile(file.string());
-  } catch (const YAML::Exception& error) {
-    throw ConfigError(file.string() + ": not valid YAML: " + error.what());
-  }
-  if (node.IsNull()) return YAML::Node(YAML::NodeType::Map);
-  if (!node.IsMap()) throw ConfigError(file.string() + ": expected a mapping of sections");
-  return node;
-}
-
-// The file with its includes merged in, base first.
-YAML::Node LoadWithIncludes(const fs::path& file, int depth) {
-  if (depth > kMaxIncludeDepth) {
-    throw ConfigError(file.string() + ": defaults: includes nest too deep (a cycle?)");
-  }
-  YAML::Node own = LoadFileNode(file);
-  YAML::Node merged(YAML::NodeType::Map);
-  for (const char* key : kIncludeKeys) {
-    const YAML::Node includes = own[key];
-    if (!includes) continue;
-    std::vector<std::string> names;
-    const YamlPath path(file.string(), key);
-    if (includes.IsScalar()) {
-      names.push_back(includes.Scalar());
-    } else if (includes.IsSequence()) {
-      for (std::size_t i = 0; i < includes.size(); ++i) {
-        names.push_back(YamlCodec<std::string>::Read(includes[i], path.Item(i)));
-      }
-    } else {
-      path.Fail("expected a file name or a list of file names");
-    }
-    for (const std::string& name : names) {
-      const fs::path included = file.parent_path() / name;
-      if (!fs::exists(included)) path.Fail("included file " + included.string() + " not found");
-      MergeInto(merged, LoadWithIncludes(included, depth + 1));
-    }
-    own.remove(key);
-  }
-  MergeInto(merged, own);
-  return merged;
-}
 
 // Applies "a.b.c=value" to the tree.
 void ApplyOverride(YAML::Node& root, const std::string& assignment) {
@@ -142,7 +82,8 @@ const std::vector<std::string>& TopLevelKeys() {
 
 fs::path ResolveConfigPath(const std::string& name, const fs::path& exe) {
   const fs::path given(name);
-  if (fs::exists(given)) return given;
+  std::error_code missing;  // a name too long for a path is missing too
+  if (fs::exists(given, missing)) return given;
   std::vector<fs::path> dirs;
   if (const char* extra = std::getenv("FULLCYCLE_CONFIG_PATH")) {
     std::stringstream entries(extra);
@@ -164,16 +105,16 @@ fs::path ResolveConfigPath(const std::string& name, const fs::path& exe) {
   if (!given.has_parent_path()) {
     for (const fs::path& dir : dirs) {
       const fs::path candidate = dir / given;
-      if (fs::exists(candidate)) return candidate;
-      looked += "\n  " + candidate.lexically_normal().string();
+      if (fs::exists(candidate, missing)) return candidate;
+      looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
     }
   }
   throw ConfigError(name + ": no such config file" +
-                    (looked.empty() ? std::string() : "; also looked in:" + looked));
+                    (looked.empty() ? std::string() : "; also looked in: " + looked));
 }
 
 YAML::Node LoadMergedYaml(const fs::path& file, const std::vector<std::string>& overrides) {
-  YAML::Node root = LoadWithIncludes(file, 0);
+  YAML::Node root = LoadConfigTree(file);
   for (const std::string& assignment : overrides) ApplyOverride(root, assignment);
   return root;
 }
@@ -221,6 +162,7 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file,
     YamlPath(config.file, "run.max_env_steps").Fail("must be >= 0 (0 = automatic)");
   }
   config.attacks = ReadAttacksSection(SectionOrNull(root, "attacks"), config.file);
+  CheckExperiment(config);
   return config;
 }
 

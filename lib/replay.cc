@@ -130,6 +130,7 @@ ReplaySpec ReplaySpecFromJson(const Json& replay, const std::string& file) {
   spec.actions = ReadReplayField<std::vector<int>>(replay, path, "actions");
   if (const auto attacks_it = replay.find("attacks"); attacks_it != replay.end()) {
     spec.attacks = ReadAttacksSection(JsonToYaml(*attacks_it), file);
+    CheckAttacksFitEnv(spec.attacks, spec.env.config, file);
   }
   try {
     ValidateReplaySpec(spec);

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <fstream>
 
+#include "lib/config_file.h"
 #include "test/lib/temp_dir.h"
 
 namespace fullcycle::lib {
@@ -136,10 +137,105 @@ TEST_CASE("bad input names the file, the key path and the allowed values", "[con
   CHECK_THAT(ErrorOf(dir.File("absent.yaml")), Catch::Contains("no such file"));
 }
 
+TEST_CASE("config files: bounded, one document, each key once, includes without cycles",
+          "[config]") {
+  testing::TempDir dir;
+  const std::string file = dir.File("cfg.yaml");
+  // The first reset of 100,000 vehicles took minutes: sizes have upper bounds.
+  Write(file, "env: {vehicles_count: 100000}\n");
+  CHECK(ErrorOf(file) == file + ": env.vehicles_count: must be in [0, 1000], got 100000");
+  Write(file, "agent:\n  lr: 0.1\n  lr: 0.2\n");
+  CHECK(ErrorOf(file) == file + ": agent.lr: given twice");
+  Write(file, "seed: 1\n---\nseed: 2\n");
+  CHECK(ErrorOf(file) == file + ": line 2, column 1: a second YAML document; a config is one");
+  Write(file, "seed: 1\n---\n");  // a trailing empty document is nothing
+  CHECK(ErrorOf(file) == "");
+  Write(file, "env: &e {observation: *e}\n");
+  CHECK_THAT(ErrorOf(file), Catch::StartsWith(file + ": env.observation.observation.") &&
+                                Catch::Contains("recursive alias"));
+  Write(file, "? [env]\n: 1\n");
+  CHECK(ErrorOf(file) == file + ": line 1, column 3: keys must be plain names, got a list");
+  Write(file, "\"a\\nb\": 1\n");  // a newline in a key stays an escape: one line
+  CHECK_THAT(ErrorOf(file), Catch::StartsWith(file + ": a\\nb: unknown section"));
+  Write(file, std::string(kMaxConfigFileBytes + 1, '#'));
+  CHECK(ErrorOf(file) == file + ": larger than 1 MiB (a config is a few kB)");
+  CHECK(ErrorOf(dir.File("")) == dir.File("") + ": cannot read: a directory, not a config file");
+  // Includes: a directory, a cycle of two files, a fan-out that would take 4^12 loads.
+  Write(file, "defaults: .\n");
+  CHECK(ErrorOf(file) == file + ": defaults: included file " + dir.File(".") +
+                             ": cannot read: a directory, not a config file");
+  Write(file, "defaults: [nowhere.yaml]\n");
+  CHECK(ErrorOf(file) ==
+        file + ": defaults[0]: included file " + dir.File("nowhere.yaml") + " not found");
+  Write(dir.File("a.yaml"), "defaults: [cfg.yaml]\n");
+  Write(file, "defaults: [a.yaml]\n");
+  CHECK(ErrorOf(file) ==
+        dir.File("a.yaml") +
+            ": defaults[0]: includes form a cycle: cfg.yaml -> a.yaml -> cfg.yaml");
+  // (append, not "d" + ...: GCC 12 warns of a memcpy overlap that cannot happen)
+  const auto level_file = [](int level) {
+    return std::string("d").append(std::to_string(level)).append(".yaml");
+  };
+  for (int level = 0; level < 12; ++level) {
+    const std::string next = level_file(level + 1);
+    Write(dir.File(level_file(level)),
+          "defaults: [" + next + ", " + next + ", " + next + ", " + next + "]\n");
+  }
+  Write(dir.File("d12.yaml"), "seed: 1\n");
+  Write(file, "defaults: d0.yaml\n");
+  CHECK_THAT(ErrorOf(file),
+             Catch::Contains(": defaults[") && Catch::Contains("more than 64 includes in all"));
+}
+
+TEST_CASE("rules across sections are checked when the config loads", "[config]") {
+  testing::TempDir dir;
+  const std::string file = dir.File("cfg.yaml");
+  Write(file, "env: {lanes_count: 4}\nattacks:\n  - {type: action, lane_weights: [1, 2, 3]}\n");
+  CHECK(ErrorOf(file) == file +
+                             ": attacks[0].lane_weights: needs one weight per lane "
+                             "(env.lanes_count = 4), got 3");
+  Write(file, "env: {lanes_count: 4}\nattacks:\n  - {type: action, layout: reference}\n");
+  CHECK(ErrorOf(file) == file + ": attacks[0].layout: reference needs env.lanes_count >= 5, got 4");
+  Write(file, "attacks:\n  - {type: reward}\n  - {type: observation, rows: [0, 5]}\n");
+  CHECK(ErrorOf(file) == file +
+                             ": attacks[1].rows[1]: must be in [0, 4] "
+                             "(env.observation.vehicles_count - 1), got 5");
+  Write(file, "attacks:\n  - {type: observation, features: [1, 1]}\n");
+  CHECK(ErrorOf(file) == file + ": attacks[0].features[1]: lists 1 twice");
+  Write(file, "attacks:\n  - {type: observation, pgd_steps: 1000000000}\n");
+  CHECK(ErrorOf(file) == file + ": attacks[0].pgd_steps: must be in [1, 1000], got 1000000000");
+  Write(file, "attacks:\n  - {type: action, max_attempts: 2000000000}\n");
+  CHECK(ErrorOf(file) == file + ": attacks[0].max_attempts: must be in [1, 1000], got 2000000000");
+  Write(file,
+        "agent: {network: {hidden: [4096, 4096]}}\nenv: {observation: {vehicles_count: 1000}}\n");
+  CHECK_THAT(ErrorOf(file),
+             Catch::StartsWith(file + ": agent.network: the Q-network would have ") &&
+                 Catch::Contains("at most 20000000"));
+  Write(file,
+        "agent: {replay_capacity: 10000000, warmup: 20}\n"
+        "env: {observation: {vehicles_count: 1000}}\n");
+  CHECK_THAT(ErrorOf(file), Catch::StartsWith(file + ": agent.replay_capacity: 10000000 "
+                                                     "transitions of 5000 observation values"));
+  for (const char* name : {"\"\"", "..", "a/b", "\"a\\tb\""}) {
+    Write(file, std::string("name: ") + name + "\n");
+    CHECK_THAT(ErrorOf(file), Catch::StartsWith(file + ": name: must not"));
+  }
+}
+
 TEST_CASE("a bare file name is found among the shipped configs", "[config]") {
   const auto path = ResolveConfigPath("dqn.yaml", "");
   CHECK(path.filename() == "dqn.yaml");
   CHECK_THROWS_AS(ResolveConfigPath("nonexistent.yaml", ""), ConfigError);
+  // Not found: one line, also for a name too long to be a path.
+  for (const std::string& name : {std::string("nonexistent.yaml"), std::string(5000, 'n')}) {
+    try {
+      ResolveConfigPath(name, "fullcycle-train");
+      FAIL("found " << name);
+    } catch (const ConfigError& error) {
+      CHECK_THAT(error.what(), Catch::StartsWith(name + ": no such config file"));
+      CHECK(std::string(error.what()).find('\n') == std::string::npos);
+    }
+  }
 }
 
 TEST_CASE("the resolved config loads back to the same config", "[config]") {
