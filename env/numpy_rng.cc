@@ -145,10 +145,13 @@ std::string Uint128ToString(Uint128 value) {
 
 Uint128 Uint128FromString(const std::string& text) {
   if (text.empty()) throw std::invalid_argument("empty 128-bit integer");
+  constexpr Uint128 kMax = ~Uint128{0};
   Uint128 value = 0;
   for (char c : text) {
     if (c < '0' || c > '9') throw std::invalid_argument("not a decimal integer: " + text);
-    value = value * 10 + static_cast<unsigned>(c - '0');
+    const auto digit = static_cast<unsigned>(c - '0');
+    if (value > (kMax - digit) / 10) throw std::invalid_argument("exceeds 128 bits: " + text);
+    value = value * 10 + digit;
   }
   return value;
 }

@@ -10,13 +10,14 @@
 #include "lib/json_text.h"
 #include "lib/replay.h"
 #include "lib/trajectory_record.h"
+#include "lib/yaml_fields.h"
 
 namespace fullcycle::lib {
 
-// A trajectory file that cannot be opened, read, parsed or written.
+// A trajectory file that cannot be opened, read, parsed or written. The message is one line.
 class TrajectoryFileError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit TrajectoryFileError(const std::string& message) : std::runtime_error(OneLine(message)) {}
 };
 
 // A parsed trajectory file.
@@ -26,8 +27,9 @@ struct TrajectoryFile {
   std::vector<TrajectoryRecord> records;  // every reset and step record, in file order
 };
 
-// Reads a trajectory file. Throws TrajectoryFileError ("<file>:<line>: <problem>") for a file
-// that cannot be read or parsed, ConfigError for a bad replay block.
+// Reads a trajectory file. Throws TrajectoryFileError ("<file>:<line>: <problem>", or
+// "<file>: <problem>" for the file as a whole) for a file that cannot be read or parsed, a bad
+// replay block included.
 TrajectoryFile ReadTrajectoryFile(const std::string& path);
 
 // The header line of a replay: the env id, seed, effective env config (highway-env key names),

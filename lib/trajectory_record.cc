@@ -1,6 +1,7 @@
 // Trajectory records: snapshots of the native env and their JSON form (golden file schema).
 #include "lib/trajectory_record.h"
 
+#include <limits>
 #include <stdexcept>
 #include <string_view>
 
@@ -88,6 +89,18 @@ Json RngToJson(const env::NumpyRngState& state) {
       {"uinteger", std::to_string(state.uinteger)}};
 }
 
+// The longest scalar Describe quotes whole [characters].
+constexpr std::size_t kMaxDescribed = 60;
+
+// A short description of a JSON value for messages: its text if a scalar (cut), else its type.
+std::string Describe(const Json& value) {
+  if (value.is_object()) return "an object";
+  if (value.is_array()) return "a list";
+  std::string text = value.dump(-1, ' ', true);
+  if (text.size() > kMaxDescribed) text = text.substr(0, kMaxDescribed) + "...";
+  return text;
+}
+
 // Typed access to a JSON object's members; messages read "<where>: <key.path>: <problem>".
 class JsonFields {
  public:
@@ -104,23 +117,25 @@ class JsonFields {
   JsonFields Object(std::string_view key) const { return {Get(key), where_, Path(key)}; }
   double Double(std::string_view key) const {
     const Json& value = Get(key);
-    if (!value.is_number()) FailKey(key, "expected a number, got " + value.dump());
+    if (!value.is_number()) FailKey(key, "expected a number, got " + Describe(value));
     return value.get<double>();
   }
   std::int64_t Int(std::string_view key) const {
-    const Json& value = Get(key);
-    if (!value.is_number_integer()) FailKey(key, "expected an integer, got " + value.dump());
-    return value.get<std::int64_t>();
+    return IntIn(key, std::numeric_limits<std::int64_t>::min(),
+                 std::numeric_limits<std::int64_t>::max());
   }
-  int SmallInt(std::string_view key) const { return static_cast<int>(Int(key)); }
+  int SmallInt(std::string_view key) const {
+    return static_cast<int>(
+        IntIn(key, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+  }
   bool Bool(std::string_view key) const {
     const Json& value = Get(key);
-    if (!value.is_boolean()) FailKey(key, "expected true or false, got " + value.dump());
+    if (!value.is_boolean()) FailKey(key, "expected true or false, got " + Describe(value));
     return value.get<bool>();
   }
   std::string String(std::string_view key) const {
     const Json& value = Get(key);
-    if (!value.is_string()) FailKey(key, "expected a string, got " + value.dump());
+    if (!value.is_string()) FailKey(key, "expected a string, got " + Describe(value));
     return value.get<std::string>();
   }
   std::string Path(std::string_view key) const {
@@ -134,6 +149,19 @@ class JsonFields {
   }
 
  private:
+  // An integer in [low, high] (an unsigned one beyond int64 is out of range too).
+  std::int64_t IntIn(std::string_view key, std::int64_t low, std::int64_t high) const {
+    const Json& value = Get(key);
+    if (!value.is_number_integer()) FailKey(key, "expected an integer, got " + Describe(value));
+    const bool too_big =
+        value.is_number_unsigned() && value.get<std::uint64_t>() > static_cast<std::uint64_t>(high);
+    if (too_big || value.get<std::int64_t>() < low || value.get<std::int64_t>() > high) {
+      FailKey(key, "must be an integer in [" + std::to_string(low) + ", " + std::to_string(high) +
+                       "], got " + Describe(value));
+    }
+    return value.get<std::int64_t>();
+  }
+
   const Json& object_;
   std::string where_;
   std::string path_;
@@ -172,7 +200,7 @@ std::vector<std::vector<double>> ObsFromJson(const JsonFields& fields) {
     if (!row.is_array()) fields.FailKey("obs", "expected a list of rows");
     std::vector<double>& values = rows.emplace_back();
     for (const auto& value : row) {
-      if (!value.is_number()) fields.FailKey("obs", "expected numbers, got " + value.dump());
+      if (!value.is_number()) fields.FailKey("obs", "expected numbers, got " + Describe(value));
       values.push_back(value.get<double>());
     }
   }

@@ -177,7 +177,48 @@ TEST_CASE("malformed trajectory files are rejected with file and line", "[trajec
   bad_lanes.replace(bad_lanes.rfind("\"lanes_count\": 3"), 16, "\"lanes_count\": 0");
   const std::string bad_config = write("d.jsonl", {bad_lanes});
   CHECK_THROWS_WITH(ReadTrajectoryFile(bad_config),
-                    bad_config + ": env.lanes_count: must be >= 1, got 0");
+                    bad_config + ":1: env.lanes_count: must be >= 1, got 0");
+}
+
+// `text` with its first `from` replaced by `to`.
+std::string Replaced(const std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.substr(0, at) + to + text.substr(at + from.size());
+}
+
+TEST_CASE("odd values in trajectory files fail in one line with file and line", "[trajectory]") {
+  const testing::TempDir dir;
+  const auto lines = Lines(GoldenFile("fast_s0.jsonl"));
+  // Replaces the first `from` of the third line (a step record) by `to`; the file's error.
+  const auto error_of = [&](const std::string& from, const std::string& to) {
+    const std::string record = Replaced(lines[2], from, to);
+    const std::string file = dir.File("odd.jsonl");
+    std::ofstream(file) << lines[0] << "\n" << lines[1] << "\n" << record << "\n";
+    try {
+      ReadTrajectoryFile(file);
+    } catch (const TrajectoryFileError& error) {
+      return std::string(error.what()).substr(file.size());
+    }
+    return std::string("loaded");
+  };
+  CHECK_THAT(error_of("\"reward\": ", "\"reward\": 1e400, \"x\": "),
+             StartsWith(":3: not JSON: ") && Contains("number overflow"));
+  CHECK_THAT(error_of("\"reward\": ", "\"reward\": NaN, \"x\": "), StartsWith(":3: not JSON: "));
+  CHECK(error_of("\"episode\": 0", "\"episode\": 4294967296") ==
+        ":3: episode: must be an integer in [-2147483648, 2147483647], got 4294967296");
+  CHECK(error_of("\"sim_steps\": ", "\"sim_steps\": 18446744073709551615, \"x\": ") ==
+        ":3: sim_steps: must be an integer in [-9223372036854775808, 9223372036854775807], got "
+        "18446744073709551615");
+  CHECK(error_of("\"t\": 1", "\"t\": [[[[1]]]]") == ":3: t: expected an integer, got a list");
+  CHECK(error_of("\"t\": 1", "\"t\": " + std::string(5000, '[') + std::string(5000, ']')) ==
+        ":3: nested deeper than 32 levels");
+  CHECK(error_of("\"type\": \"step\"", "\"type\": \"st\\nep\"") ==
+        ":3: type: expected \"reset\" or \"step\", got \"st\\nep\"");
+  // A header whose type is no string is no header.
+  const std::string file = dir.File("header.jsonl");
+  std::ofstream(file) << Replaced(lines[0], "\"header\"", "7") << "\n";
+  CHECK_THROWS_WITH(ReadTrajectoryFile(file), file + ":1: expected the header record first");
 }
 
 }  // namespace
