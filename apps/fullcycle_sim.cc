@@ -32,6 +32,7 @@ constexpr int kExitFailure = 1;        // an unexpected error (a bug)
 using fullcycle::apps::kExitBadInput;  // a bad flag, config, action or file
 
 struct Options {
+  std::string replay_file;
   std::string config_file;
   std::string preset;
   std::string seed_text;
@@ -82,7 +83,9 @@ lib::EnvSection LoadEnv(const Options& options) {
   return lib::ReadEnvSection(YAML::Node(), "--preset", preset);
 }
 
-void Run(const Options& options) {
+// What to replay: a trajectory file's replay block, or the env, seed and actions of the flags.
+lib::ReplaySpec SpecOf(const Options& options) {
+  if (!options.replay_file.empty()) return lib::ReadTrajectoryFile(options.replay_file).replay;
   lib::ReplaySpec spec;
   spec.env = LoadEnv(options);
   spec.seed = ParseSeed(options.seed_text);
@@ -90,7 +93,15 @@ void Run(const Options& options) {
   spec.steps = options.steps.value_or(lib::StepsToTruncation(spec.env.config));
   spec.continue_after_done = options.continue_after_done;
   spec.actions = ParseActions(options.actions);
-  if (!options.config_file.empty()) spec.attacks = lib::LoadAttacksSection(options.config_file);
+  if (!options.config_file.empty()) {
+    spec.attacks = lib::LoadAttacksSection(options.config_file);
+    lib::CheckAttacksFitEnv(spec.attacks, spec.env.config, options.config_file);
+  }
+  return spec;
+}
+
+void Run(const Options& options) {
+  const lib::ReplaySpec spec = SpecOf(options);
   lib::ValidateReplaySpec(spec);
 
   lib::TrajectoryWriter writer(options.out);
@@ -108,33 +119,44 @@ void Run(const Options& options) {
 }
 
 void AddOptions(CLI::App& app, Options& options) {
+  auto* replay = app.add_option("--replay", options.replay_file,
+                                "trajectory file (JSON lines, e.g. a highway-env recording) whose "
+                                "header's replay block gives the env, seed, actions, episodes and "
+                                "steps: replays it again, instead of the flags below")
+                     ->check(CLI::ExistingFile);
   app.add_option("--config", options.config_file,
                  "YAML (or JSON) file whose `env:` section sets the preset and overrides its "
                  "keys (highway-env names: lanes_count, vehicles_count, simulation_frequency, "
                  "policy_frequency, duration, observation: {...}, ...)")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(replay);
   app.add_option("--preset", options.preset,
                  "env id whose defaults apply; overrides the config's `preset` "
                  "[default: the config's, else highway-v0]")
-      ->check(CLI::IsMember(fullcycle::env::PresetNames()));
+      ->check(CLI::IsMember(fullcycle::env::PresetNames()))
+      ->excludes(replay);
   app.add_option("--seed", options.seed_text,
                  "seed of the first reset (0 to 2^64 - 1); later episodes reset unseeded, "
-                 "continuing the random stream")
-      ->required()
-      ->type_name("UINT64");
+                 "continuing the random stream (required without --replay)")
+      ->type_name("UINT64")
+      ->excludes(replay);
   app.add_option("--actions", options.actions,
-                 "comma-separated actions consumed in order across episodes: " + lib::ActionList())
-      ->required();
+                 "comma-separated actions consumed in order across episodes: " + lib::ActionList() +
+                     " (required without --replay)")
+      ->excludes(replay);
   app.add_option("--episodes", options.episodes, "number of episodes (resets)")
       ->check(fullcycle::apps::PositiveInteger())
-      ->capture_default_str();
+      ->capture_default_str()
+      ->excludes(replay);
   app.add_option("--steps", options.steps,
                  "max env steps per episode [default: the config's duration in steps, i.e. "
                  "where highway-env truncates]")
-      ->check(fullcycle::apps::PositiveInteger());
+      ->check(fullcycle::apps::PositiveInteger())
+      ->excludes(replay);
   app.add_flag("--continue-after-done", options.continue_after_done,
                "keep stepping after terminated/truncated until --steps (then exactly "
-               "episodes x steps actions are needed)");
+               "episodes x steps actions are needed)")
+      ->excludes(replay);
   app.add_option("--out", options.out,
                  "output trajectory file (JSON lines); written to a "
                  "temporary file and renamed, never left partial")
@@ -148,11 +170,18 @@ int Main(int argc, char** argv) {
       "highway-fast-v0 and writes every reset and step (observation, reward, flags, info, RNG "
       "state, every vehicle's state) as JSON lines in the schema of highway-env's recordings. "
       "Each episode ends at terminated or truncated (or runs to --steps with "
-      "--continue-after-done). Exit code 2 on bad input.",
+      "--continue-after-done). --replay takes all of it from a trajectory file instead. Exit "
+      "code 2 on bad input.",
       "fullcycle-sim");
   Options options;
   AddOptions(app, options);
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-sim")) return *code;
+  for (const char* flag : {"--seed", "--actions"}) {
+    if (options.replay_file.empty() && app.count(flag) == 0) {
+      std::cerr << "fullcycle-sim: " << flag << " is required without --replay (see --help)\n";
+      return kExitBadInput;
+    }
+  }
   spdlog::set_default_logger(spdlog::stderr_color_mt("fullcycle-sim"));
   spdlog::set_pattern("%n: %v");
   // A bad FULLCYCLE_POW_KERNEL is bad input, reported before any output is written.

@@ -94,6 +94,40 @@ TEST_CASE("every golden trajectory replays exactly through fullcycle-sim", "[dif
   }
 }
 
+TEST_CASE("--replay replays a recording's replay block exactly", "[differential]") {
+  const testing::TempDir dir;
+  for (const std::string name : {"paper_multi_s0.jsonl", "fast_s2.jsonl", "v0_s1.jsonl"}) {
+    INFO(name);
+    const TrajectoryFile golden = ReadTrajectoryFile(GoldenFile(name));
+    const std::string out = dir.File("out.jsonl");
+    const RunResult run = RunSim(dir, {"--replay", GoldenFile(name), "--out", out});
+    INFO(run.err);
+    REQUIRE(run.exit_code == 0);
+    const TrajectoryFile produced = ReadTrajectoryFile(out);
+    CheckSameReplay(golden.replay, produced.replay);
+    const auto mismatch = CompareRecords(golden.records, produced.records);
+    if (mismatch) FAIL_CHECK(FormatMismatch(*mismatch, name));
+  }
+  // Bad input: a broken file, --replay with the flags it replaces, neither.
+  const std::string broken = dir.File("broken.jsonl");
+  std::ofstream(broken) << "{\"type\": \"header\"\n";
+  const std::string out = dir.File("none.jsonl");
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"--replay", broken, "--out", out}, broken + ":1: not JSON: "},
+      {{"--replay", GoldenFile("fast_s2.jsonl"), "--seed", "1", "--out", out},
+       "--replay excludes --seed"},
+      {{"--actions", "1", "--out", out}, "--seed is required without --replay"},
+  };
+  for (const auto& [args, message] : cases) {
+    const RunResult run = RunSim(dir, args);
+    INFO(run.err);
+    CHECK(run.exit_code == 2);
+    CHECK_THAT(run.err, StartsWith("fullcycle-sim: ") && Contains(message));
+    CHECK(LineCount(run.err) == 1);
+    CHECK_FALSE(std::filesystem::exists(out));
+  }
+}
+
 TEST_CASE("FULLCYCLE_POW_KERNEL changes no bit of a replay, and a bad value is bad input",
           "[differential]") {
   const testing::TempDir dir;
@@ -244,8 +278,9 @@ TEST_CASE("fullcycle-sim --help explains the flags", "[sim]") {
   const testing::TempDir dir;
   const RunResult run = RunSim(dir, {"--help"});
   CHECK(run.exit_code == 0);
-  for (const char* flag : {"--config", "--preset", "--seed", "--actions", "--episodes", "--steps",
-                           "--continue-after-done", "--out", "highway-fast-v0", "4 SLOWER"}) {
+  for (const char* flag :
+       {"--replay", "--config", "--preset", "--seed", "--actions", "--episodes", "--steps",
+        "--continue-after-done", "--out", "highway-fast-v0", "4 SLOWER"}) {
     CHECK_THAT(run.out, Contains(flag));
   }
 }
