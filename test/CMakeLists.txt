@@ -7,13 +7,14 @@ target_compile_definitions(fullcycle_test_main PUBLIC
   FULLCYCLE_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   FULLCYCLE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 
-# fullcycle_add_test(<name> <source> LIBS <libs...>): one test executable registered with CTest.
+# fullcycle_add_test(<name> <source> LIBS <libs...> [ARGS <args...>]): one test executable
+# registered with CTest (run with ARGS, e.g. a Catch2 tag filter).
 function(fullcycle_add_test name source)
-  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "LIBS;ARGS" ${ARGN})
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE fullcycle_test_main ${ARG_LIBS})
   fullcycle_set_warnings(${name})
-  add_test(NAME ${name} COMMAND ${name})
+  add_test(NAME ${name} COMMAND ${name} ${ARG_ARGS})
   set_tests_properties(${name} PROPERTIES ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
 endfunction()
 

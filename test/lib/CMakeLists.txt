@@ -32,3 +32,17 @@ target_compile_definitions(fullcycle_eval_test PRIVATE
   FULLCYCLE_TRAIN_BINARY="$<TARGET_FILE:fullcycle-train>"
   FULLCYCLE_EVAL_BINARY="$<TARGET_FILE:fullcycle-eval>")
 add_dependencies(fullcycle_eval_test fullcycle-train fullcycle-eval)
+
+# The config loader and the trajectory reader under fuzzing: derived inputs in process, and a
+# sample of them through fullcycle-train (config_fuzz_cli_test, the same cases) and fullcycle-sim.
+fullcycle_add_test(config_fuzz_test config_fuzz_test.cc LIBS fullcycle_lib ARGS "~[cli]")
+target_compile_definitions(config_fuzz_test PRIVATE
+  FULLCYCLE_TRAIN_BINARY="$<TARGET_FILE:fullcycle-train>")
+add_dependencies(config_fuzz_test fullcycle-train)
+add_test(NAME config_fuzz_cli_test COMMAND config_fuzz_test "[cli]")
+set_tests_properties(config_fuzz_cli_test PROPERTIES
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
+fullcycle_add_test(trajectory_fuzz_test trajectory_fuzz_test.cc LIBS fullcycle_lib)
+target_compile_definitions(trajectory_fuzz_test PRIVATE
+  FULLCYCLE_SIM_BINARY="$<TARGET_FILE:fullcycle-sim>")
+add_dependencies(trajectory_fuzz_test fullcycle-sim)

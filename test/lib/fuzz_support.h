@@ -1,0 +1,111 @@
+// Test helpers of the fuzz tests: seeded draws, a watchdog that ends a hung case by name, a
+// bounded run of a built program, and the shape of a one-line error message.
+#pragma once
+
+#include <chrono>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <mutex>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "run_binary.h"
+#include "temp_dir.h"
+
+namespace fullcycle::lib::testing {
+
+// Deterministic draws from a fixed seed (the engine's raw bits only, so that every standard
+// library derives the same cases).
+class FuzzRandom {
+ public:
+  explicit FuzzRandom(std::uint64_t seed) : engine_(seed) {}
+
+  std::uint64_t Bits() { return engine_(); }
+  // Uniform in [0, n); 0 when n is 0.
+  std::size_t Below(std::size_t n) { return n == 0 ? 0 : static_cast<std::size_t>(engine_() % n); }
+  bool Percent(std::size_t percent) { return Below(100) < percent; }
+  template <typename T>
+  const T& Pick(const std::vector<T>& items) {
+    return items[Below(items.size())];
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+// Aborts the process, naming the case, once a case has run longer than `limit`: a hang ends the
+// test with the case that hung instead of at CTest's timeout.
+class Watchdog {
+ public:
+  explicit Watchdog(std::chrono::seconds limit) : limit_(limit), thread_([this] { Watch(); }) {}
+  ~Watchdog() {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    thread_.join();
+  }
+  Watchdog(const Watchdog&) = delete;
+  Watchdog& operator=(const Watchdog&) = delete;
+
+  void Start(const std::string& name) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    name_ = name;
+    started_ = std::chrono::steady_clock::now();
+    active_ = true;
+  }
+  void Stop() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    active_ = false;
+  }
+
+ private:
+  void Watch() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!done_) {
+      wake_.wait_for(lock, std::chrono::milliseconds(200));
+      if (active_ && std::chrono::steady_clock::now() - started_ > limit_) {
+        std::fprintf(stderr, "fuzz case hung (over %llds): %s\n",
+                     static_cast<long long>(limit_.count()), name_.c_str());
+        std::abort();
+      }
+    }
+  }
+
+  std::chrono::seconds limit_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::string name_;
+  std::chrono::steady_clock::time_point started_;
+  bool active_ = false;
+  bool done_ = false;
+  std::thread thread_;  // last: starts once the members above exist
+};
+
+// Seconds since `start`.
+inline double SecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// Runs `binary` with `args` under `timeout` (killed after `seconds`; exit code 124 or 137 then).
+inline RunResult RunBounded(const std::string& binary, const TempDir& dir,
+                            const std::vector<std::string>& args, int seconds) {
+  std::vector<std::string> bounded = {"-s", "KILL", std::to_string(seconds), binary};
+  bounded.insert(bounded.end(), args.begin(), args.end());
+  return RunBinary("timeout", dir, bounded);
+}
+
+// The number of '\n' in `text`.
+inline std::size_t NewlineCount(const std::string& text) {
+  std::size_t count = 0;
+  for (const char c : text) count += c == '\n' ? 1 : 0;
+  return count;
+}
+
+}  // namespace fullcycle::lib::testing
