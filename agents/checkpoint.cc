@@ -333,7 +333,11 @@ void CheckZipDirectory(const std::string& bytes, const std::string& path) {
     }
     if (size - at > kEndRecord + 0xFFFF) break;
   }
-  if (end == std::string::npos) Bad(path, "not a checkpoint (no zip directory)");
+  if (end == std::string::npos) {
+    Bad(path,
+        "cannot read the checkpoint (truncated or not a FullCycle checkpoint): no zip "
+        "directory");
+  }
   std::size_t at = LittleEndian(bytes, end + 16, 4);  // start of the central directory
   const std::uint64_t entries = LittleEndian(bytes, end + 10, 2);
   for (std::uint64_t i = 0; i < entries; ++i) {

@@ -12,27 +12,15 @@
 #include "lib/csv.h"
 #include "lib/evaluate.h"
 #include "lib/experiment_config.h"
+#include "lib/runner.h"
 
 namespace {
 
 constexpr int kExitFailure = 1;
 
-const std::vector<std::string>& EvalColumns() {
-  static const std::vector<std::string> columns = {
-      "alp", "fse", "asp", "rr", "sr", "episodes", "crashes", "successes", "mean_return"};
-  return columns;
-}
-
 void WriteMetrics(const std::string& path, const fullcycle::lib::RunMetrics& m) {
-  fullcycle::lib::CsvWriter csv(path, EvalColumns());
-  csv.Add(m.alp);
-  if (m.fse) {
-    csv.Add(*m.fse);
-  } else {
-    csv.AddEmpty();
-  }
-  csv.Add(m.asp).Add(m.rr).Add(m.sr).Add(m.episodes).Add(m.crashes).Add(m.successes);
-  csv.Add(m.mean_return);
+  fullcycle::lib::CsvWriter csv(path, fullcycle::lib::MetricColumns());
+  fullcycle::lib::AddMetricCells(csv, m);
   csv.EndRow();
 }
 

@@ -89,6 +89,14 @@ CsvWriter& CsvWriter::Add(const std::string& value) {
   return *this;
 }
 
+CsvWriter& CsvWriter::Add(const std::optional<double>& value) {
+  return value ? Add(*value) : AddEmpty();
+}
+
+CsvWriter& CsvWriter::Add(const std::optional<std::int64_t>& value) {
+  return value ? Add(*value) : AddEmpty();
+}
+
 CsvWriter& CsvWriter::AddEmpty() {
   Cell("");
   return *this;

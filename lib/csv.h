@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <fstream>
 #include <istream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ class CsvWriter {
   CsvWriter& Add(bool value);                // 0 / 1
   CsvWriter& Add(const std::string& value);  // quoted where needed (QuoteCsvCell)
   CsvWriter& AddEmpty();
+  // The value, or an empty cell (e.g. FSE of a run without a success).
+  CsvWriter& Add(const std::optional<double>& value);
+  CsvWriter& Add(const std::optional<std::int64_t>& value);
   // Ends the row (throws if it has the wrong number of cells) and flushes.
   void EndRow();
 

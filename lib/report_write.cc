@@ -194,21 +194,8 @@ void WriteTableCsv(const std::map<CellKey, CellRuns>& cells, const fs::path& fil
       csv.Add(key.first).Add(key.second).Add(metric);
       csv.Add(static_cast<std::int64_t>(cell.finished.size()));
       csv.Add(static_cast<std::int64_t>(stats.n));
-      if (stats.n > 0) {
-        csv.Add(stats.mean);
-      } else {
-        csv.AddEmpty();
-      }
-      if (stats.ci95) {
-        csv.Add(*stats.ci95);
-      } else {
-        csv.AddEmpty();
-      }
-      if (const auto paper = PaperValue(key.first, key.second, metric)) {
-        csv.Add(*paper);
-      } else {
-        csv.AddEmpty();
-      }
+      csv.Add(stats.n > 0 ? std::optional<double>(stats.mean) : std::nullopt);
+      csv.Add(stats.ci95).Add(PaperValue(key.first, key.second, metric));
       csv.EndRow();
     }
   }
@@ -229,13 +216,7 @@ void WriteRunsCsv(const std::vector<RunRecord>& runs, const fs::path& file) {
       continue;
     }
     const RunSummary& s = *run.summary;
-    csv.Add(s.alp);
-    if (s.fse) {
-      csv.Add(*s.fse);
-    } else {
-      csv.AddEmpty();
-    }
-    csv.Add(s.asp).Add(s.rr).Add(s.sr).Add(s.episodes).Add(s.wall_seconds);
+    csv.Add(s.alp).Add(s.fse).Add(s.asp).Add(s.rr).Add(s.sr).Add(s.episodes).Add(s.wall_seconds);
     csv.EndRow();
   }
 }

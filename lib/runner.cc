@@ -37,20 +37,32 @@ const std::vector<std::string>& EpisodeColumns() {
   return columns;
 }
 
+const std::vector<std::string>& MetricColumns() {
+  static const std::vector<std::string> columns = {
+      "alp", "fse", "asp", "rr", "sr", "episodes", "crashes", "successes", "mean_return"};
+  return columns;
+}
+
+CsvWriter& AddMetricCells(CsvWriter& csv, const RunMetrics& m) {
+  return csv.Add(m.alp)
+      .Add(m.fse)
+      .Add(m.asp)
+      .Add(m.rr)
+      .Add(m.sr)
+      .Add(m.episodes)
+      .Add(m.crashes)
+      .Add(m.successes)
+      .Add(m.mean_return);
+}
+
 const std::vector<std::string>& SummaryColumns() {
-  static const std::vector<std::string> columns = {"alp",
-                                                   "fse",
-                                                   "asp",
-                                                   "rr",
-                                                   "sr",
-                                                   "episodes",
-                                                   "crashes",
-                                                   "successes",
-                                                   "mean_return",
-                                                   "env_steps",
-                                                   "updates",
-                                                   "wall_seconds",
-                                                   "updates_per_second"};
+  static const std::vector<std::string> columns = [] {
+    std::vector<std::string> all = MetricColumns();
+    for (const char* column : {"env_steps", "updates", "wall_seconds", "updates_per_second"}) {
+      all.emplace_back(column);
+    }
+    return all;
+  }();
   return columns;
 }
 

@@ -12,6 +12,7 @@
 
 #include "agents/learner.h"
 #include "env/types.h"
+#include "lib/csv.h"
 #include "lib/experiment_config.h"
 #include "lib/metrics.h"
 #include "lib/run_dir.h"
@@ -77,5 +78,9 @@ RunOutcome RunTraining(const ExperimentConfig& config, const RunOptions& options
 // The columns of episodes.csv and summary.csv (wall-clock columns last).
 const std::vector<std::string>& EpisodeColumns();
 const std::vector<std::string>& SummaryColumns();
+// The metric columns that summary.csv and fullcycle-eval's CSV start with (alp ... mean_return),
+// and their cells for one set of metrics (FSE empty without a success).
+const std::vector<std::string>& MetricColumns();
+CsvWriter& AddMetricCells(CsvWriter& csv, const RunMetrics& metrics);
 
 }  // namespace fullcycle::lib

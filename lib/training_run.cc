@@ -75,15 +75,7 @@ void WriteSummary(const fs::path& path, const RunOutcome& outcome) {
   const fs::path tmp = path.string() + ".tmp";
   {
     CsvWriter csv(tmp.string(), SummaryColumns());
-    const RunMetrics& m = outcome.metrics;
-    csv.Add(m.alp);
-    if (m.fse) {
-      csv.Add(*m.fse);
-    } else {
-      csv.AddEmpty();
-    }
-    csv.Add(m.asp).Add(m.rr).Add(m.sr).Add(m.episodes).Add(m.crashes).Add(m.successes);
-    csv.Add(m.mean_return).Add(outcome.env_steps).Add(outcome.updates);
+    AddMetricCells(csv, outcome.metrics).Add(outcome.env_steps).Add(outcome.updates);
     csv.Add(outcome.wall_seconds)
         .Add(outcome.wall_seconds > 0 ? static_cast<double>(outcome.updates) / outcome.wall_seconds
                                       : 0.0);

@@ -76,3 +76,7 @@ set_tests_properties(checkpoint_read_test PROPERTIES
 # The include layering env <- agents <- attacks <- lib <- apps, and no LibTorch in env/.
 add_test(NAME layering_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/layering_test.sh
   ${PROJECT_SOURCE_DIR})
+
+# Label "slow" (here and in the subdirectories): the tests of 10 s or more, so that
+# `ctest --preset ci -LE slow` is a fast inner loop.
+set_property(TEST sweep_test slurm_sweep_test APPEND PROPERTY LABELS slow)

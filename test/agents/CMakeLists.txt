@@ -10,3 +10,5 @@ fullcycle_add_test(learner_test learner_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(fast_update_test fast_update_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(checkpoint_test checkpoint_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(checkpoint_fuzz_test checkpoint_fuzz_test.cc LIBS fullcycle_agents)
+# Label "slow": 10 s or more (see test/CMakeLists.txt).
+set_property(TEST checkpoint_fuzz_test APPEND PROPERTY LABELS slow)

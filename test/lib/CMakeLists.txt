@@ -46,3 +46,6 @@ fullcycle_add_test(trajectory_fuzz_test trajectory_fuzz_test.cc LIBS fullcycle_l
 target_compile_definitions(trajectory_fuzz_test PRIVATE
   FULLCYCLE_SIM_BINARY="$<TARGET_FILE:fullcycle-sim>")
 add_dependencies(trajectory_fuzz_test fullcycle-sim)
+# Label "slow": 10 s or more (see test/CMakeLists.txt).
+set_property(TEST fullcycle_sim_test config_fuzz_test config_fuzz_cli_test trajectory_fuzz_test
+  APPEND PROPERTY LABELS slow)

@@ -30,7 +30,6 @@ namespace fullcycle::lib {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 constexpr std::uint64_t kFuzzSeed = 0x46554a5a;  // "FUZZ"
 constexpr int kCases = 2400;
@@ -695,58 +694,28 @@ std::string CheckMessage(const FuzzCase& c, const std::string& message) {
 }
 
 // The outcome of one case.
-struct Outcome {
-  bool loaded = false;
-  std::string error;    // the ConfigError message
-  std::string failure;  // what went wrong, "" if nothing
-  double seconds = 0.0;
-};
-
-Outcome RunCase(const FuzzCase& c) {
-  Outcome outcome;
-  const auto start = Clock::now();
-  try {
-    const ExperimentConfig config = LoadExperimentConfig(c.file, c.overrides);
-    outcome.loaded = true;
-    try {
-      BuildAndStep(config);
-    } catch (const std::exception& error) {
-      outcome.failure = std::string("loaded, but building the run threw: ") + error.what();
-    }
-  } catch (const ConfigError& error) {
-    outcome.error = error.what();
-    outcome.failure = CheckMessage(c, outcome.error);
-  } catch (const std::exception& error) {
-    outcome.failure =
-        std::string("threw another exception: ") + typeid(error).name() + ": " + error.what();
-  } catch (...) {
-    outcome.failure = "threw a non-exception";
-  }
-  outcome.seconds = testing::SecondsSince(start);
-  if (outcome.failure.empty() && outcome.seconds > kCaseSeconds) {
-    outcome.failure = "took " + std::to_string(outcome.seconds) + " s";
-  }
-  return outcome;
+testing::FuzzOutcome RunCase(const FuzzCase& c) {
+  return testing::RunFuzzCase<ConfigError>(
+      [&c]() -> std::string {
+        const ExperimentConfig config = LoadExperimentConfig(c.file, c.overrides);
+        try {
+          BuildAndStep(config);
+        } catch (const std::exception& error) {
+          return std::string("loaded, but building the run threw: ") + error.what();
+        }
+        return "";
+      },
+      [&c](const std::string& message) { return CheckMessage(c, message); }, kCaseSeconds);
 }
 
-// The cases and their outcomes, derived once for both tests.
-struct FuzzRun {
-  testing::TempDir dir;
-  std::vector<FuzzCase> cases;
-  std::vector<Outcome> outcomes;
-};
+using FuzzRun = testing::FuzzRun<FuzzCase>;
 
+// The cases and their outcomes, derived once for both tests.
 FuzzRun& Run() {
   static FuzzRun run;
   static const bool ready = [] {
     ConfigFuzzer fuzzer(run.dir.File("tree"), kFuzzSeed);
-    testing::Watchdog watchdog(std::chrono::seconds(60));
-    for (int i = 0; i < kCases; ++i) {
-      run.cases.push_back(fuzzer.Next());
-      watchdog.Start(run.cases.back().kind + " (" + run.cases.back().file + ")");
-      run.outcomes.push_back(RunCase(run.cases.back()));
-      watchdog.Stop();
-    }
+    testing::RunAllCases(run, fuzzer, kCases, RunCase);
     return true;
   }();
   (void)ready;
@@ -760,7 +729,7 @@ TEST_CASE("every derived config loads or fails in one line naming file and key",
   double slowest = 0.0;
   for (std::size_t i = 0; i < run.cases.size(); ++i) {
     const FuzzCase& c = run.cases[i];
-    const Outcome& o = run.outcomes[i];
+    const testing::FuzzOutcome& o = run.outcomes[i];
     loaded += o.loaded ? 1 : 0;
     slowest = std::max(slowest, o.seconds);
     if (o.failure.empty()) continue;
@@ -784,7 +753,7 @@ TEST_CASE("the shipped configs load and build unchanged", "[fuzz]") {
     const fs::path file = seed.dir / ("seed_" + seed.stem + ".yaml");
     std::ofstream(file) << seed.text;
     const FuzzCase c = {"seed", file.string(), file.string(), "", {}};
-    const Outcome outcome = RunCase(c);
+    const testing::FuzzOutcome outcome = RunCase(c);
     CHECK(outcome.loaded);
     CHECK(outcome.failure == "");
   }

@@ -8,10 +8,12 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <mutex>
 #include <random>
 #include <string>
 #include <thread>
+#include <typeinfo>
 #include <vector>
 
 #include "run_binary.h"
@@ -99,6 +101,62 @@ inline RunResult RunBounded(const std::string& binary, const TempDir& dir,
   std::vector<std::string> bounded = {"-s", "KILL", std::to_string(seconds), binary};
   bounded.insert(bounded.end(), args.begin(), args.end());
   return RunBinary("timeout", dir, bounded);
+}
+
+// What one fuzz case did: loaded, or failed with the one-line `error`; `failure` says what
+// went wrong ("" if nothing).
+struct FuzzOutcome {
+  bool loaded = false;
+  std::string error;
+  std::string failure;
+  double seconds = 0.0;
+};
+
+// Runs `load` (returning "" or what went wrong after loading): an `Error` is checked by
+// `check` (returning "" or what is wrong with its message); any other exception, or more than
+// `max_seconds`, is a failure.
+template <typename Error, typename Load, typename Check>
+FuzzOutcome RunFuzzCase(Load load, Check check, double max_seconds) {
+  FuzzOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    outcome.failure = load();
+    outcome.loaded = true;
+  } catch (const Error& error) {
+    outcome.error = error.what();
+    outcome.failure = check(outcome.error);
+  } catch (const std::exception& error) {
+    outcome.failure =
+        std::string("threw another exception: ") + typeid(error).name() + ": " + error.what();
+  } catch (...) {
+    outcome.failure = "threw a non-exception";
+  }
+  outcome.seconds = SecondsSince(start);
+  if (outcome.failure.empty() && outcome.seconds > max_seconds) {
+    outcome.failure = "took " + std::to_string(outcome.seconds) + " s";
+  }
+  return outcome;
+}
+
+// The cases of a fuzzer and their outcomes, made once for all the test cases of a file.
+template <typename Case>
+struct FuzzRun {
+  TempDir dir;
+  std::vector<Case> cases;
+  std::vector<FuzzOutcome> outcomes;
+};
+
+// Draws `count` cases from `fuzzer` (a Next() that returns a Case with `kind` and `file`) and
+// runs each through `run_case` under a watchdog of 60 s that names a hung case.
+template <typename Case, typename Fuzzer, typename RunCase>
+void RunAllCases(FuzzRun<Case>& run, Fuzzer& fuzzer, int count, RunCase run_case) {
+  Watchdog watchdog(std::chrono::seconds(60));
+  for (int i = 0; i < count; ++i) {
+    run.cases.push_back(fuzzer.Next());
+    watchdog.Start(run.cases.back().kind + " (" + run.cases.back().file + ")");
+    run.outcomes.push_back(run_case(run.cases.back()));
+    watchdog.Stop();
+  }
 }
 
 // The number of '\n' in `text`.

@@ -25,7 +25,6 @@ namespace fullcycle::lib {
 namespace {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
 
 constexpr std::uint64_t kFuzzSeed = 0x4a534f4e;  // "JSON"
 constexpr int kCases = 600;
@@ -340,50 +339,22 @@ std::string CheckMessage(const FuzzCase& c, const std::string& message) {
   return "";
 }
 
-struct Outcome {
-  bool loaded = false;
-  std::string error;
-  std::string failure;
-  double seconds = 0.0;
-};
-
-Outcome RunCase(const FuzzCase& c) {
-  Outcome outcome;
-  const auto start = Clock::now();
-  try {
-    ReadTrajectoryFile(c.file);
-    outcome.loaded = true;
-  } catch (const TrajectoryFileError& error) {
-    outcome.error = error.what();
-    outcome.failure = CheckMessage(c, outcome.error);
-  } catch (const std::exception& error) {
-    outcome.failure =
-        std::string("threw another exception: ") + typeid(error).name() + ": " + error.what();
-  }
-  outcome.seconds = testing::SecondsSince(start);
-  if (outcome.failure.empty() && outcome.seconds > kCaseSeconds) {
-    outcome.failure = "took " + std::to_string(outcome.seconds) + " s";
-  }
-  return outcome;
+testing::FuzzOutcome RunCase(const FuzzCase& c) {
+  return testing::RunFuzzCase<TrajectoryFileError>(
+      [&c]() -> std::string {
+        ReadTrajectoryFile(c.file);
+        return "";
+      },
+      [&c](const std::string& message) { return CheckMessage(c, message); }, kCaseSeconds);
 }
 
-struct FuzzRun {
-  testing::TempDir dir;
-  std::vector<FuzzCase> cases;
-  std::vector<Outcome> outcomes;
-};
+using FuzzRun = testing::FuzzRun<FuzzCase>;
 
 FuzzRun& Run() {
   static FuzzRun run;
   static const bool ready = [] {
     TrajectoryFuzzer fuzzer(run.dir.File("cases"), kFuzzSeed);
-    testing::Watchdog watchdog(std::chrono::seconds(60));
-    for (int i = 0; i < kCases; ++i) {
-      run.cases.push_back(fuzzer.Next());
-      watchdog.Start(run.cases.back().kind + " (" + run.cases.back().file + ")");
-      run.outcomes.push_back(RunCase(run.cases.back()));
-      watchdog.Stop();
-    }
+    testing::RunAllCases(run, fuzzer, kCases, RunCase);
     return true;
   }();
   (void)ready;
@@ -397,7 +368,7 @@ TEST_CASE("every derived trajectory file loads or fails in one line naming file 
   int loaded = 0;
   double slowest = 0.0;
   for (std::size_t i = 0; i < run.cases.size(); ++i) {
-    const Outcome& o = run.outcomes[i];
+    const testing::FuzzOutcome& o = run.outcomes[i];
     loaded += o.loaded ? 1 : 0;
     slowest = std::max(slowest, o.seconds);
     if (o.failure.empty()) continue;
