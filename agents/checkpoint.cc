@@ -10,6 +10,7 @@
 #include <iterator>
 
 #include "agents/atomic_file.h"
+#include "env/state_io.h"
 
 namespace fullcycle::agents {
 namespace {
@@ -54,13 +55,11 @@ torch::Tensor Words(const std::vector<std::uint64_t>& words) {
       .clone();
 }
 
+// The generator's state as the carried-state word list lays it out (env/state_io.h).
 std::vector<std::uint64_t> RngWords(const env::NumpyRngState& state) {
-  return {static_cast<std::uint64_t>(state.state >> 64),
-          static_cast<std::uint64_t>(state.state),
-          static_cast<std::uint64_t>(state.inc >> 64),
-          static_cast<std::uint64_t>(state.inc),
-          state.has_uint32 ? 1u : 0u,
-          state.uinteger};
+  env::StateWriter words;
+  words.PutRng(state);
+  return words.words();
 }
 
 // The held rows of a replay array (rows [0, held) of `row_size` values).
@@ -242,14 +241,15 @@ std::vector<std::uint64_t> ReadWords(InputArchive& archive, const std::string& k
 
 env::NumpyRngState ReadRng(InputArchive& archive, const std::string& key,
                            const std::string& full_key, const std::string& path) {
-  const std::vector<std::uint64_t> w = ReadWords(archive, key, full_key, path);
-  if (w.size() != 6 || w[4] > 1 || w[5] > 0xFFFFFFFFu) Bad(path, "entry " + full_key + " is bad");
-  env::NumpyRngState state;
-  state.state = (static_cast<env::Uint128>(w[0]) << 64) | w[1];
-  state.inc = (static_cast<env::Uint128>(w[2]) << 64) | w[3];
-  state.has_uint32 = w[4] == 1;
-  state.uinteger = static_cast<std::uint32_t>(w[5]);
-  return state;
+  const std::vector<std::uint64_t> words = ReadWords(archive, key, full_key, path);
+  try {
+    env::StateReader reader(words, full_key);
+    const env::NumpyRngState state = reader.GetRng();
+    reader.Finish();
+    return state;
+  } catch (const env::StateFormatError& error) {
+    Bad(path, error.what());
+  }
 }
 
 // The learner part; returns the format version.
