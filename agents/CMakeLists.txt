@@ -10,6 +10,7 @@ add_library(fullcycle_agents
   q_kernels.cc
   q_network.cc
   replay_buffer.cc
+  small_gemm.cc
   single_thread.cc
   td_target.cc
   textbook_update.cc

@@ -1,19 +1,25 @@
-// The fused evaluation of a QNetwork: forward and hand-written backward with ATen GEMMs.
+// The fused evaluation of a QNetwork: forward and hand-written backward with the small-batch
+// products of small_gemm.h.
 #include "agents/q_kernels.h"
 
 #include <ATen/ATen.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "agents/flat_parameters.h"
 #include "agents/q_network.h"
+#include "agents/small_gemm.h"
 
 namespace fullcycle::agents {
 namespace {
 
-// Floats per streamed gradient block (256 KiB): small enough to stay in L2 until consumed.
-constexpr std::int64_t kBlockFloats = 64 * 1024;
+// Floats per streamed gradient block (32 KiB): the optimiser reads it from L1.
+constexpr std::int64_t kBlockFloats = 8 * 1024;
+
+const float* Data(const at::Tensor& t) { return t.data_ptr<float>(); }
+float* MutableData(const at::Tensor& t) { return t.data_ptr<float>(); }
 
 }  // namespace
 
@@ -29,7 +35,14 @@ QNetworkKernels::QNetworkKernels(const QNetworkImpl& net, std::int64_t max_rows,
     streams_.push_back(PlanStack(*stream, max_rows, flat, flat_grads));
   }
   q_ = at::zeros({max_rows, num_actions_}, at::kFloat);
-  if (has_grads_) block_ = at::zeros({kBlockFloats}, at::kFloat);
+  if (has_grads_) {
+    // A block holds at least one weight row and a whole bias.
+    std::int64_t floats = kBlockFloats;
+    for (const auto& linear : net.LinearLayers()) {
+      floats = std::max({floats, linear->weight.size(0), linear->weight.size(1)});
+    }
+    block_ = at::zeros({floats}, at::kFloat);
+  }
 }
 
 QNetworkKernels::Stack QNetworkKernels::PlanStack(const LinearStackImpl& stack_module,
@@ -63,17 +76,21 @@ at::Tensor QNetworkKernels::ForwardStack(Stack& stack, const at::Tensor& input, 
   at::Tensor h = input;
   for (auto& layer : stack) {
     at::Tensor out = layer.out.narrow(0, 0, rows);
-    at::addmm_out(out, layer.bias, h, layer.weight.t());
-    if (layer.activate) {
-      if (activation_ == Activation::kTanh) {
-        out.tanh_();
-      } else {
-        out.relu_();
-      }
-    }
+    const std::int64_t out_features = layer.weight.size(0);
+    GemmForward(Data(h), rows, layer.weight.size(1), Data(layer.weight), Data(layer.bias),
+                out_features, MutableData(out));
+    if (layer.activate) Activate(MutableData(out), rows * out_features);
     h = out;
   }
   return h;
+}
+
+void QNetworkKernels::Activate(float* y, std::int64_t n) const {
+  if (activation_ == Activation::kTanh) {
+    for (std::int64_t i = 0; i < n; ++i) y[i] = std::tanh(y[i]);
+  } else {
+    for (std::int64_t i = 0; i < n; ++i) y[i] = y[i] > 0.0f ? y[i] : 0.0f;
+  }
 }
 
 at::Tensor QNetworkKernels::Forward(const at::Tensor& x) {
@@ -115,26 +132,26 @@ void QNetworkKernels::ActivationBackward(const at::Tensor& grad, const at::Tenso
 }
 
 void QNetworkKernels::ParameterGradients(Layer& layer, const at::Tensor& grad_out,
-                                         const at::Tensor& input) {
+                                         const at::Tensor& input, std::int64_t rows) {
+  const std::int64_t out_features = layer.weight.size(0);
+  const std::int64_t in_features = layer.weight.size(1);
+  const float* dy = Data(grad_out);
   if (sink_ == nullptr) {
-    at::mm_out(layer.grad_weight, grad_out.t(), input);
-    at::sum_out(layer.grad_bias, grad_out, /*dim=*/{0});
+    GemmWeightGrad(dy, rows, out_features, 0, out_features, Data(input), in_features,
+                   MutableData(layer.grad_weight));
+    BiasGrad(dy, rows, out_features, MutableData(layer.grad_bias));
     return;
   }
   // Blocks of whole weight rows: dW[o0:o0+n] = dZ[:, o0:o0+n]^T X.
-  const std::int64_t out_features = layer.weight.size(0);
-  const std::int64_t in_features = layer.weight.size(1);
+  float* block = MutableData(block_);
   const std::int64_t block_rows = std::max<std::int64_t>(1, kBlockFloats / in_features);
   for (std::int64_t o0 = 0; o0 < out_features; o0 += block_rows) {
     const std::int64_t n = std::min(block_rows, out_features - o0);
-    at::Tensor block = block_.narrow(0, 0, n * in_features).view({n, in_features});
-    at::mm_out(block, grad_out.narrow(1, o0, n).t(), input);
-    sink_->Consume(layer.weight_offset + o0 * in_features, n * in_features,
-                   block.data_ptr<float>());
+    GemmWeightGrad(dy, rows, out_features, o0, n, Data(input), in_features, block);
+    sink_->Consume(layer.weight_offset + o0 * in_features, n * in_features, block);
   }
-  at::Tensor bias_block = block_.narrow(0, 0, out_features);
-  at::sum_out(bias_block, grad_out, /*dim=*/{0});
-  sink_->Consume(layer.bias_offset, out_features, bias_block.data_ptr<float>());
+  BiasGrad(dy, rows, out_features, block);
+  sink_->Consume(layer.bias_offset, out_features, block);
 }
 
 // Each layer's input gradient is taken before its parameter gradients, so that a sink may
@@ -146,20 +163,19 @@ void QNetworkKernels::BackwardStack(Stack& stack, at::Tensor grad_out, const at:
     Layer& layer = stack[l];
     const at::Tensor layer_input =
         l > 0 ? stack[l - 1].out.narrow(0, 0, rows) : input.narrow(0, 0, rows);
+    const std::int64_t out_features = layer.weight.size(0);
+    const std::int64_t in_features = layer.weight.size(1);
     at::Tensor grad_in;
     if (l > 0) {
       grad_in = stack[l - 1].grad.narrow(0, 0, rows);
-      at::mm_out(grad_in, grad_out, layer.weight);
+      GemmInputGrad(Data(grad_out), rows, out_features, Data(layer.weight), in_features,
+                    MutableData(grad_in), /*accumulate=*/false);
       ActivationBackward(grad_in, stack[l - 1].out, rows);
     } else if (input_grad.defined()) {
-      if (accumulate) {
-        input_grad.addmm_(grad_out, layer.weight);
-      } else {
-        at::Tensor target = input_grad;
-        at::mm_out(target, grad_out, layer.weight);
-      }
+      GemmInputGrad(Data(grad_out), rows, out_features, Data(layer.weight), in_features,
+                    MutableData(input_grad), accumulate);
     }
-    ParameterGradients(layer, grad_out, layer_input);
+    ParameterGradients(layer, grad_out, layer_input, rows);
     if (l > 0) grad_out = grad_in;
   }
 }

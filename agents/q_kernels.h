@@ -1,6 +1,6 @@
 // The fused evaluation of a QNetwork: forward and hand-written backward through its Linear
-// chains with ATen GEMMs on the module's own parameter tensors, into preallocated buffers
-// (no autograd graph, no per-call buffer allocation).
+// chains with the project's small-batch products (small_gemm.h) on the module's own parameter
+// tensors, into preallocated buffers (no autograd graph, no per-call buffer allocation).
 #pragma once
 
 #include <ATen/core/Tensor.h>
@@ -67,7 +67,10 @@ class QNetworkKernels {
   void BackwardStack(Stack& stack, at::Tensor grad_out, const at::Tensor& input,
                      const at::Tensor& input_grad, bool accumulate, std::int64_t rows);
   // dLoss/dW and dLoss/db of one layer, into the buffer views or, in blocks, into sink_.
-  void ParameterGradients(Layer& layer, const at::Tensor& grad_out, const at::Tensor& input);
+  void ParameterGradients(Layer& layer, const at::Tensor& grad_out, const at::Tensor& input,
+                          std::int64_t rows);
+  // The hidden layers' activation, in place on n values.
+  void Activate(float* y, std::int64_t n) const;
   void BackwardAll(const at::Tensor& grad_q);
   void ActivationBackward(const at::Tensor& grad, const at::Tensor& out, std::int64_t rows) const;
 

@@ -1,5 +1,5 @@
 // The fused update is the textbook LibTorch update's math: from identical weights and batches,
-// losses, metrics and parameters agree within float tolerance after several updates.
+// losses and metrics agree to 1e-4 relative, parameters to a small share of one Adam step.
 #include <string>
 #include <vector>
 
@@ -26,14 +26,27 @@ void FillReplay(Learner& learner, std::uint64_t seed) {
   }
 }
 
-double MaxAbsDiff(const QNetworkImpl& a, const QNetworkImpl& b) {
-  double worst = 0.0;
+struct ParamDiff {
+  double max = 0.0;            // largest |a - b|
+  double share_above = 0.0;    // share of the parameters with |a - b| > 1e-6
+};
+
+// Adam divides each step by the gradient's own running size, so an element whose gradient is
+// near zero amplifies a rounding difference: a few parameters differ more than the rest.
+ParamDiff Compare(const QNetworkImpl& a, const QNetworkImpl& b) {
+  ParamDiff diff;
+  double above = 0.0;
+  double count = 0.0;
   const auto pa = a.parameters();
   const auto pb = b.parameters();
   for (std::size_t i = 0; i < pa.size(); ++i) {
-    worst = std::max(worst, (pa[i] - pb[i]).abs().max().item<double>());
+    const torch::Tensor d = (pa[i] - pb[i]).abs();
+    diff.max = std::max(diff.max, d.max().item<double>());
+    above += (d > 1e-6).sum().item<double>();
+    count += static_cast<double>(d.numel());
   }
-  return worst;
+  diff.share_above = above / count;
+  return diff;
 }
 
 // Runs `updates` updates of both implementations on the same batches and compares.
@@ -54,8 +67,11 @@ void CheckSameMath(const AgentConfig& config, int updates, double param_toleranc
     CHECK(ours.grad_norm == Approx(reference.grad_norm).epsilon(1e-4));
     CHECK(ours.target_updated == reference.target_updated);
   }
-  CHECK(MaxAbsDiff(fast.online(), textbook.online()) < param_tolerance);
-  CHECK(MaxAbsDiff(fast.target(), textbook.target()) < param_tolerance);
+  for (const ParamDiff& diff : {Compare(fast.online(), textbook.online()),
+                                Compare(fast.target(), textbook.target())}) {
+    CHECK(diff.max < param_tolerance);
+    CHECK(diff.share_above < 1e-3);
+  }
 }
 
 AgentConfig Small(Algorithm algorithm) {
@@ -75,7 +91,7 @@ TEST_CASE("fused == textbook on the authors' settings, small networks", "[fast_u
   for (const Algorithm algorithm :
        {Algorithm::kDqn, Algorithm::kDoubleDqn, Algorithm::kDuelingDqn}) {
     CAPTURE(std::string(EnumToName(kAlgorithmNames, algorithm)));
-    CheckSameMath(Small(algorithm), 12, 1e-5);
+    CheckSameMath(Small(algorithm), 40, 1e-5);
   }
 }
 
@@ -106,10 +122,14 @@ TEST_CASE("fused == textbook on the authors' full-size networks", "[fast_update]
   AgentConfig dqn;  // Linear(20, 1024) - Linear(1024, 1024) - Linear(1024, 5), batch 20
   dqn.replay_capacity = 200;
   dqn.warmup = 200;
-  CheckSameMath(dqn, 4, 1e-5);
+  // 3% of one Adam step (lr 1e-3) at most, on the few elements whose gradient is near zero.
+  CheckSameMath(dqn, 4, 3e-5);
+  AgentConfig ddqn = dqn;
+  ddqn.algorithm = Algorithm::kDoubleDqn;
+  CheckSameMath(ddqn, 4, 3e-5);
   AgentConfig dueling = dqn;
   dueling.algorithm = Algorithm::kDuelingDqn;
-  CheckSameMath(dueling, 4, 1e-5);
+  CheckSameMath(dueling, 4, 3e-5);
 }
 
 }  // namespace
