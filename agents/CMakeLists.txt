@@ -23,4 +23,4 @@ fullcycle_set_warnings(fullcycle_agents)
 # No FMA contraction: the fused passes round like torch's separate kernels.
 target_compile_options(fullcycle_agents PRIVATE -ffp-contract=off)
 # sqrtf in the Adam loop vectorises only without errno (the result stays correctly rounded).
-set_source_files_properties(flat_ops.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
+set_source_files_properties(flat_ops.cc small_gemm.cc PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

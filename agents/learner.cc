@@ -15,26 +15,6 @@ namespace {
 
 constexpr double kClipEps = 1e-6;  // torch clip_grad_norm_: max_norm / (norm + 1e-6)
 
-// Applies Adam to each gradient block as the backward pass hands it over, summing the squares.
-class AdamSink : public GradientSink {
- public:
-  AdamSink(const AdamStepScalars& scalars, float* params, float* exp_avg, float* exp_avg_sq)
-      : scalars_(scalars), params_(params), exp_avg_(exp_avg), exp_avg_sq_(exp_avg_sq) {}
-
-  void Consume(std::int64_t offset, std::int64_t count, const float* grad) override {
-    squared_norm_ += FusedAdamStep(scalars_, count, params_ + offset, grad, exp_avg_ + offset,
-                                   exp_avg_sq_ + offset);
-  }
-  double squared_norm() const { return squared_norm_; }
-
- private:
-  AdamStepScalars scalars_;
-  float* params_;
-  float* exp_avg_;
-  float* exp_avg_sq_;
-  double squared_norm_ = 0.0;
-};
-
 AgentConfig Validated(const AgentConfig& config) {
   Validate(config, "agent");
   return config;
@@ -72,16 +52,30 @@ Learner::Learner(const AgentConfig& config, std::int64_t obs_size, std::int64_t 
   target_kernels_ = std::make_unique<QNetworkKernels>(*target_, batch);
   batch_ = TensorBatch::Allocate(batch, obs_size);
   act_input_ = torch::zeros({1, obs_size}, torch::kFloat);
+  act_grad_q_ = torch::zeros({1, num_actions}, torch::kFloat);
+  act_grad_obs_ = torch::zeros({1, obs_size}, torch::kFloat);
   targets_ = torch::zeros({batch}, torch::kFloat);
   grad_q_ = torch::zeros({batch, num_actions}, torch::kFloat);
 }
 
-int Learner::GreedyAction(const float* obs) {
+const float* Learner::QValuesOf(const float* obs) {
   torch::NoGradGuard no_grad;
   std::memcpy(act_input_.data_ptr<float>(), obs,
               sizeof(float) * static_cast<std::size_t>(obs_size_));
-  const torch::Tensor q = online_kernels_->Forward(act_input_);
-  return static_cast<int>(ArgMax(q.data_ptr<float>(), num_actions_));
+  return online_kernels_->Forward(act_input_).data_ptr<float>();
+}
+
+void Learner::ObservationGradient(const float* grad_q, float* grad_obs) {
+  torch::NoGradGuard no_grad;
+  std::memcpy(act_grad_q_.data_ptr<float>(), grad_q,
+              sizeof(float) * static_cast<std::size_t>(num_actions_));
+  online_kernels_->InputGradient(act_grad_q_, act_grad_obs_);
+  std::memcpy(grad_obs, act_grad_obs_.data_ptr<float>(),
+              sizeof(float) * static_cast<std::size_t>(obs_size_));
+}
+
+int Learner::GreedyAction(const float* obs) {
+  return static_cast<int>(ArgMax(QValuesOf(obs), num_actions_));
 }
 
 int Learner::Act(const float* obs, bool explore) {
@@ -169,11 +163,11 @@ UpdateMetrics Learner::Learn() {
 double Learner::StepOptimizer() {
   const std::int64_t step = updates_done_ + 1;
   if (config_.max_grad_norm <= 0.0) {
-    // Streamed: Adam runs on each gradient block while it is in cache; grads_ is not used.
-    AdamSink sink(MakeAdamStepScalars(config_.lr, kAdamBeta1, kAdamBeta2, kAdamEps, step, 1.0f),
-                  online_flat_->data(), exp_avg_.data_ptr<float>(), exp_avg_sq_.data_ptr<float>());
-    online_kernels_->Backward(grad_q_, sink);
-    return std::sqrt(sink.squared_norm());
+    // Fused: Adam runs on each gradient vector as it is computed; grads_ is not used.
+    const FusedAdam adam{
+        MakeAdamStepScalars(config_.lr, kAdamBeta1, kAdamBeta2, kAdamEps, step, 1.0f),
+        online_flat_->data(), exp_avg_.data_ptr<float>(), exp_avg_sq_.data_ptr<float>()};
+    return std::sqrt(online_kernels_->Backward(grad_q_, adam));
   }
   // Clipping needs the global norm before any step: the full gradient first.
   online_kernels_->Backward(grad_q_);

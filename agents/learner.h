@@ -55,6 +55,13 @@ class Learner {
   // respect to obs_batch (use torch::autograd::grad to leave parameter gradients untouched).
   torch::Tensor QValues(const torch::Tensor& obs_batch);
 
+  // The same for one observation by the fused kernels, without autograd: Q_online(obs)
+  // (num_actions floats, valid until the next call on this learner), then, for that observation,
+  // dLoss/dobs (obs_size floats) given dLoss/dQ. Neither touches the parameters or their
+  // gradients; ObservationGradient needs the QValuesOf call just before it.
+  const float* QValuesOf(const float* obs);
+  void ObservationGradient(const float* grad_q, float* grad_obs);
+
   std::int64_t updates_done() const { return updates_done_; }
   std::int64_t env_steps() const { return env_steps_; }
   const AgentConfig& config() const { return config_; }
@@ -102,6 +109,8 @@ class Learner {
   env::NumpyRng explore_rng_;
   TensorBatch batch_;
   torch::Tensor act_input_;  // [1, obs_size]
+  torch::Tensor act_grad_q_;    // [1, num_actions]
+  torch::Tensor act_grad_obs_;  // [1, obs_size]
   torch::Tensor targets_;    // [B]
   torch::Tensor grad_q_;     // [B, num_actions]
   std::int64_t updates_done_ = 0;

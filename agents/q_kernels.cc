@@ -15,7 +15,7 @@
 namespace fullcycle::agents {
 namespace {
 
-// Floats per streamed gradient block (32 KiB): the optimiser reads it from L1.
+// Floats per gradient block under Adam (32 KiB): the optimiser reads it from L1.
 constexpr std::int64_t kBlockFloats = 8 * 1024;
 
 const float* Data(const at::Tensor& t) { return t.data_ptr<float>(); }
@@ -35,14 +35,12 @@ QNetworkKernels::QNetworkKernels(const QNetworkImpl& net, std::int64_t max_rows,
     streams_.push_back(PlanStack(*stream, max_rows, flat, flat_grads));
   }
   q_ = at::zeros({max_rows, num_actions_}, at::kFloat);
-  if (has_grads_) {
-    // A block holds at least one weight row and a whole bias.
-    std::int64_t floats = kBlockFloats;
-    for (const auto& linear : net.LinearLayers()) {
-      floats = std::max({floats, linear->weight.size(0), linear->weight.size(1)});
-    }
-    block_ = at::zeros({floats}, at::kFloat);
+  // A block holds at least one weight row and a whole bias.
+  std::int64_t block_floats = kBlockFloats;
+  for (const auto& linear : net.LinearLayers()) {
+    block_floats = std::max({block_floats, linear->weight.size(0), linear->weight.size(1)});
   }
+  block_ = at::zeros({block_floats}, at::kFloat);
 }
 
 QNetworkKernels::Stack QNetworkKernels::PlanStack(const LinearStackImpl& stack_module,
@@ -65,7 +63,7 @@ QNetworkKernels::Stack QNetworkKernels::PlanStack(const LinearStackImpl& stack_m
     }
     const std::int64_t out_features = layer.weight.size(0);
     layer.out = at::zeros({max_rows, out_features}, at::kFloat);
-    if (has_grads_) layer.grad = at::zeros({max_rows, out_features}, at::kFloat);
+    layer.grad = at::zeros({max_rows, out_features}, at::kFloat);
     layer.activate = stack_module.activate_last() || i + 1 < layers.size();
     stack.push_back(std::move(layer));
   }
@@ -136,26 +134,31 @@ void QNetworkKernels::ParameterGradients(Layer& layer, const at::Tensor& grad_ou
   const std::int64_t out_features = layer.weight.size(0);
   const std::int64_t in_features = layer.weight.size(1);
   const float* dy = Data(grad_out);
-  if (sink_ == nullptr) {
+  if (adam_ == nullptr) {
     GemmWeightGrad(dy, rows, out_features, 0, out_features, Data(input), in_features,
                    MutableData(layer.grad_weight));
     BiasGrad(dy, rows, out_features, MutableData(layer.grad_bias));
     return;
   }
-  // Blocks of whole weight rows: dW[o0:o0+n] = dZ[:, o0:o0+n]^T X.
+  // Blocks of whole weight rows, Adam on each while it is in L1.
+  const FusedAdam& a = *adam_;
   float* block = MutableData(block_);
   const std::int64_t block_rows = std::max<std::int64_t>(1, kBlockFloats / in_features);
   for (std::int64_t o0 = 0; o0 < out_features; o0 += block_rows) {
     const std::int64_t n = std::min(block_rows, out_features - o0);
     GemmWeightGrad(dy, rows, out_features, o0, n, Data(input), in_features, block);
-    sink_->Consume(layer.weight_offset + o0 * in_features, n * in_features, block);
+    const std::int64_t at = layer.weight_offset + o0 * in_features;
+    squares_ += FusedAdamStep(a.scalars, n * in_features, a.params + at, block, a.exp_avg + at,
+                              a.exp_avg_sq + at);
   }
   BiasGrad(dy, rows, out_features, block);
-  sink_->Consume(layer.bias_offset, out_features, block);
+  const std::int64_t b = layer.bias_offset;
+  squares_ +=
+      FusedAdamStep(a.scalars, out_features, a.params + b, block, a.exp_avg + b, a.exp_avg_sq + b);
 }
 
-// Each layer's input gradient is taken before its parameter gradients, so that a sink may
-// update the layer's parameters once they are handed over.
+// Each layer's input gradient is taken before its parameter gradients, so that Adam may update
+// the layer's parameters in the same pass.
 void QNetworkKernels::BackwardStack(Stack& stack, at::Tensor grad_out, const at::Tensor& input,
                                     const at::Tensor& input_grad, bool accumulate,
                                     std::int64_t rows) {
@@ -175,31 +178,46 @@ void QNetworkKernels::BackwardStack(Stack& stack, at::Tensor grad_out, const at:
       GemmInputGrad(Data(grad_out), rows, out_features, Data(layer.weight), in_features,
                     MutableData(input_grad), accumulate);
     }
-    ParameterGradients(layer, grad_out, layer_input, rows);
+    if (parameters_) ParameterGradients(layer, grad_out, layer_input, rows);
     if (l > 0) grad_out = grad_in;
   }
 }
 
 void QNetworkKernels::Backward(const at::Tensor& grad_q) {
-  sink_ = nullptr;
-  BackwardAll(grad_q);
-}
-
-void QNetworkKernels::Backward(const at::Tensor& grad_q, GradientSink& sink) {
-  sink_ = &sink;
-  BackwardAll(grad_q);
-  sink_ = nullptr;
-}
-
-void QNetworkKernels::BackwardAll(const at::Tensor& grad_q) {
   if (!has_grads_) throw std::logic_error("QNetworkKernels::Backward: built without gradients");
+  adam_ = nullptr;
+  parameters_ = true;
+  BackwardAll(grad_q, at::Tensor());
+}
+
+double QNetworkKernels::Backward(const at::Tensor& grad_q, const FusedAdam& adam) {
+  if (!has_grads_) throw std::logic_error("QNetworkKernels::Backward: built without gradients");
+  adam_ = &adam;
+  squares_ = 0.0;
+  parameters_ = true;
+  BackwardAll(grad_q, at::Tensor());
+  adam_ = nullptr;
+  return squares_;
+}
+
+void QNetworkKernels::InputGradient(const at::Tensor& grad_q, const at::Tensor& grad_x) {
+  if (grad_x.dim() != 2 || grad_x.size(0) != grad_q.size(0) ||
+      grad_x.size(1) != input_.size(1) || !grad_x.is_contiguous()) {
+    throw std::invalid_argument("QNetworkKernels::InputGradient: grad_x must be [rows, obs]");
+  }
+  adam_ = nullptr;
+  parameters_ = false;
+  BackwardAll(grad_q, grad_x);
+}
+
+void QNetworkKernels::BackwardAll(const at::Tensor& grad_q, const at::Tensor& grad_x) {
   const std::int64_t rows = grad_q.size(0);
   if (rows < 1 || rows > rows_ || grad_q.size(1) != num_actions_ || !grad_q.is_contiguous()) {
     throw std::invalid_argument("QNetworkKernels::Backward: grad_q must be [rows <= batch, A]");
   }
   const at::Tensor features = trunk_.empty() ? input_ : trunk_.back().out;
   const at::Tensor features_grad =
-      trunk_.empty() ? at::Tensor() : trunk_.back().grad.narrow(0, 0, rows);
+      trunk_.empty() ? grad_x : trunk_.back().grad.narrow(0, 0, rows);
 
   if (streams_.size() == 1) {
     BackwardStack(streams_[0], grad_q, features, features_grad, /*accumulate=*/false, rows);
@@ -225,7 +243,7 @@ void QNetworkKernels::BackwardAll(const at::Tensor& grad_q) {
   }
   if (!trunk_.empty()) {
     ActivationBackward(features_grad, trunk_.back().out, rows);
-    BackwardStack(trunk_, features_grad, input_, at::Tensor(), /*accumulate=*/false, rows);
+    BackwardStack(trunk_, features_grad, input_, grad_x, /*accumulate=*/false, rows);
   }
 }
 

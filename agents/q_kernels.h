@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "agents/agent_config.h"
+#include "agents/flat_ops.h"
 
 namespace fullcycle::agents {
 
@@ -16,12 +17,12 @@ class FlatParameters;
 class LinearStackImpl;
 class QNetworkImpl;
 
-// Receives final gradient values block by block during a streamed Backward, e.g. to apply the
-// optimiser while the block is still in cache. Offsets index the FlatParameters buffer.
-class GradientSink {
- public:
-  virtual ~GradientSink() = default;
-  virtual void Consume(std::int64_t offset, std::int64_t count, const float* grad) = 0;
+// One Adam step to apply during a backward pass, on buffers of the FlatParameters layout.
+struct FusedAdam {
+  AdamStepScalars scalars;
+  float* params = nullptr;
+  float* exp_avg = nullptr;
+  float* exp_avg_sq = nullptr;
 };
 
 class QNetworkKernels {
@@ -40,10 +41,15 @@ class QNetworkKernels {
   // last Forward's batch, given dLoss/dQ [rows, num_actions] for those rows.
   void Backward(const at::Tensor& grad_q);
 
-  // The same gradients, streamed: each block of a layer's weight (and its bias) gradient goes to
-  // `sink` as soon as it is computed, after every use of that layer's parameters in this
-  // backward pass, so the sink may update the parameters in place. The buffer is not written.
-  void Backward(const at::Tensor& grad_q, GradientSink& sink);
+  // The same gradients fed straight into `adam` (each layer's once its input gradient, the
+  // last use of its parameters, is taken); the gradient buffer is not written. Returns the
+  // squared norm of the gradients.
+  double Backward(const at::Tensor& grad_q, const FusedAdam& adam);
+
+  // dLoss/dx for the first grad_q.size(0) rows of the last Forward's batch into grad_x
+  // [rows, obs_size], given dLoss/dQ; no parameter gradient is computed or written. Works
+  // without a gradient buffer (e.g. for an FGSM attack on the acting network).
+  void InputGradient(const at::Tensor& grad_q, const at::Tensor& grad_x);
 
  private:
   struct Layer {
@@ -66,12 +72,12 @@ class QNetworkKernels {
   // with accumulate, adds) dLoss/d(input) into input_grad when it is defined.
   void BackwardStack(Stack& stack, at::Tensor grad_out, const at::Tensor& input,
                      const at::Tensor& input_grad, bool accumulate, std::int64_t rows);
-  // dLoss/dW and dLoss/db of one layer, into the buffer views or, in blocks, into sink_.
+  // dLoss/dW and dLoss/db of one layer, into the buffer views or into adam_.
   void ParameterGradients(Layer& layer, const at::Tensor& grad_out, const at::Tensor& input,
                           std::int64_t rows);
   // The hidden layers' activation, in place on n values.
   void Activate(float* y, std::int64_t n) const;
-  void BackwardAll(const at::Tensor& grad_q);
+  void BackwardAll(const at::Tensor& grad_q, const at::Tensor& grad_x);
   void ActivationBackward(const at::Tensor& grad, const at::Tensor& out, std::int64_t rows) const;
 
   Activation activation_;
@@ -82,8 +88,10 @@ class QNetworkKernels {
   std::vector<Stack> streams_;
   at::Tensor q_;                  // [max_rows, num_actions], dueling output
   at::Tensor input_;              // the last Forward's x
-  at::Tensor block_;              // scratch for streamed gradient blocks
-  GradientSink* sink_ = nullptr;  // set during a streamed Backward
+  at::Tensor block_;                 // scratch for gradient blocks under adam_
+  const FusedAdam* adam_ = nullptr;  // set during a Backward with Adam
+  double squares_ = 0.0;             // its sum of squared gradients
+  bool parameters_ = true;        // false during InputGradient
   std::int64_t rows_ = 0;
 };
 

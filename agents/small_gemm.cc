@@ -94,6 +94,7 @@ inline void StoreFirst(float* p, V v, int count) { _mm512_mask_storeu_ps(p, Firs
 inline V Fma(V a, V b, V c) { return _mm512_fmadd_ps(a, b, c); }
 inline V FmaScalar(float a, V b, V c) { return _mm512_fmadd_ps(_mm512_set1_ps(a), b, c); }
 inline V Add(V a, V b) { return _mm512_add_ps(a, b); }
+
 inline float Sum(V v) {
   const __m256 s8 = _mm256_add_ps(_mm512_castps512_ps256(v), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
   const __m128 s4 = _mm_add_ps(_mm256_castps256_ps128(s8), _mm256_extractf128_ps(s8, 1));
@@ -143,6 +144,7 @@ inline V FmaScalar(float a, const V& b, const V& c) {
 inline V Add(const V& a, const V& b) {
   return {_mm256_add_ps(a.lo, b.lo), _mm256_add_ps(a.hi, b.hi)};
 }
+
 inline float Sum(const V& v) {
   const __m256 s8 = _mm256_add_ps(v.lo, v.hi);
   const __m128 s4 = _mm_add_ps(_mm256_castps256_ps128(s8), _mm256_extractf128_ps(s8, 1));
@@ -225,24 +227,21 @@ bool GemmPathAvailable(GemmPath path) {
 
 GemmPath ActiveGemmPath() { return Resolve(GemmPath::kAuto); }
 
-// One dispatch for the three products: `call` receives the namespace's function by tag.
+// One dispatch for every product: the path's function with the same arguments.
 #if FULLCYCLE_GEMM_X86
-#define FULLCYCLE_GEMM_DISPATCH(path, function, ...) \
-  switch (Resolve(path)) {                           \
-    case GemmPath::kAvx512:                          \
-      avx512::function(__VA_ARGS__);                 \
-      return;                                        \
-    case GemmPath::kAvx2:                            \
-      avx2::function(__VA_ARGS__);                   \
-      return;                                        \
-    default:                                         \
-      portable::function(__VA_ARGS__);               \
-      return;                                        \
+#define FULLCYCLE_GEMM_DISPATCH(path, function, ...)  \
+  switch (Resolve(path)) {                            \
+    case GemmPath::kAvx512:                           \
+      return avx512::function(__VA_ARGS__);           \
+    case GemmPath::kAvx2:                             \
+      return avx2::function(__VA_ARGS__);             \
+    default:                                          \
+      return portable::function(__VA_ARGS__);         \
   }
 #else
 #define FULLCYCLE_GEMM_DISPATCH(path, function, ...) \
   (void)Resolve(path);                               \
-  portable::function(__VA_ARGS__);
+  return portable::function(__VA_ARGS__);
 #endif
 
 void GemmForward(const float* x, std::int64_t m, std::int64_t k, const float* w, const float* bias,

@@ -1,7 +1,5 @@
-// FGSM / PGD / uniform observation attacks through torch::autograd::grad w.r.t. the input only.
+// FGSM / PGD / uniform observation attacks; the input gradient by the learner's fused kernels.
 #include "attacks/observation_attack.h"
-
-#include <torch/torch.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,21 +24,37 @@ void CheckIndices(const std::vector<int>& list, int size, const std::string& whe
   }
 }
 
-// L(Q(x)) for one observation row [1, n].
-torch::Tensor Objective(agents::Learner& learner, const torch::Tensor& x, ObservationLoss loss) {
-  const torch::Tensor q = learner.QValues(x);
-  if (loss == ObservationLoss::kNegMaxQ) return -std::get<0>(q.max(1)).sum();
-  const torch::Tensor label = q.detach().argmax(1);
-  return torch::nn::functional::cross_entropy(q, label);
+// dL/dQ at q: cross-entropy against the greedy label, softmax(q) - onehot(label); -max_a Q,
+// -1 at the (first) greedy action.
+void LossGradient(ObservationLoss loss, const float* q, int actions, float* grad_q) {
+  const int label = static_cast<int>(std::max_element(q, q + actions) - q);
+  if (loss == ObservationLoss::kNegMaxQ) {
+    std::fill_n(grad_q, actions, 0.0f);
+    grad_q[label] = -1.0f;
+    return;
+  }
+  double total = 0.0;
+  for (int a = 0; a < actions; ++a) total += std::exp(double{q[a]} - double{q[label]});
+  for (int a = 0; a < actions; ++a) {
+    const double p = std::exp(double{q[a]} - double{q[label]}) / total;
+    grad_q[a] = static_cast<float>(a == label ? p - 1.0 : p);
+  }
 }
 
-// sign(grad_x L) at x.
-torch::Tensor GradientSign(agents::Learner& learner, const torch::Tensor& x, ObservationLoss loss) {
-  const torch::Tensor input = x.detach().clone().requires_grad_(true);
-  const torch::Tensor objective = Objective(learner, input, loss);
-  return torch::autograd::grad({objective}, {input})[0].sign();
+float Sign(float g) { return g > 0.0f ? 1.0f : (g < 0.0f ? -1.0f : 0.0f); }
+
+}  // namespace
+
+void GradientSign(agents::Learner& learner, std::span<const float> x, ObservationLoss loss,
+                  std::span<float> sign) {
+  const int actions = static_cast<int>(learner.num_actions());
+  std::vector<float> grad_q(static_cast<std::size_t>(actions));
+  LossGradient(loss, learner.QValuesOf(x.data()), actions, grad_q.data());
+  learner.ObservationGradient(grad_q.data(), sign.data());
+  for (float& g : sign) g = Sign(g);
 }
 
+namespace {
 }  // namespace
 
 void Validate(const ObservationAttackConfig& c, const char* where) {
@@ -83,24 +97,25 @@ void ObservationAttack::Perturb(agents::Learner& learner, std::span<float> obs) 
     }
     return;
   }
-  const auto n = static_cast<std::int64_t>(obs.size());
-  const torch::Tensor clean = torch::from_blob(obs.data(), {1, n}, torch::kFloat32).clone();
-  const torch::Tensor mask = torch::from_blob(mask_.data(), {1, n}, torch::kFloat32).clone();
-  torch::Tensor x;
+  const std::vector<float> clean(obs.begin(), obs.end());
+  std::vector<float> sign(obs.size());
+  auto clip = [&](float& x) {
+    if (config_.clip) x = std::clamp(x, spec_.obs_low, spec_.obs_high);
+  };
   if (config_.method == ObservationMethod::kFgsm) {
-    x = clean + eps * GradientSign(learner, clean, config_.loss) * mask;
+    GradientSign(learner, clean, config_.loss, sign);
+    for (std::size_t i = 0; i < obs.size(); ++i) obs[i] = clean[i] + eps * sign[i] * mask_[i];
   } else {
-    x = clean.clone();
     const auto step = static_cast<float>(config_.pgd_step_size);
     for (int k = 0; k < config_.pgd_steps; ++k) {
-      x = x + step * GradientSign(learner, x, config_.loss) * mask;
-      x = torch::min(torch::max(x, clean - eps), clean + eps);
-      if (config_.clip) x = x.clamp(spec_.obs_low, spec_.obs_high);
+      GradientSign(learner, obs, config_.loss, sign);
+      for (std::size_t i = 0; i < obs.size(); ++i) {
+        obs[i] = std::clamp(obs[i] + step * sign[i] * mask_[i], clean[i] - eps, clean[i] + eps);
+        clip(obs[i]);
+      }
     }
   }
-  if (config_.clip) x = x.clamp(spec_.obs_low, spec_.obs_high);
-  const torch::Tensor out = x.detach().contiguous();
-  std::copy_n(out.data_ptr<float>(), obs.size(), obs.data());
+  for (float& x : obs) clip(x);
 }
 
 }  // namespace fullcycle::attacks

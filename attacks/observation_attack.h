@@ -42,6 +42,11 @@ struct ObservationAttackConfig {
   bool store_perturbed = false;
 };
 
+// sign(dL/dx) at the observation x (0 where the gradient is 0) for the learner's online
+// network, by its fused kernels (no autograd; parameters and their gradients untouched).
+void GradientSign(agents::Learner& learner, std::span<const float> x, ObservationLoss loss,
+                  std::span<float> sign);
+
 // Throws std::invalid_argument naming `where` for a bad field.
 void Validate(const ObservationAttackConfig& config, const char* where);
 

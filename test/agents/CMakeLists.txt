@@ -9,6 +9,7 @@ fullcycle_add_test(q_network_test q_network_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(learner_test learner_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(fast_update_test fast_update_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(small_gemm_test small_gemm_test.cc LIBS fullcycle_agents)
+fullcycle_add_test(input_gradient_test input_gradient_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(checkpoint_test checkpoint_test.cc LIBS fullcycle_agents)
 fullcycle_add_test(checkpoint_fuzz_test checkpoint_fuzz_test.cc LIBS fullcycle_agents)
 # Label "slow": 10 s or more (see test/CMakeLists.txt).
