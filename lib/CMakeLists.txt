@@ -1,19 +1,29 @@
+# fullcycle_trajectory: trajectory records and files as JSON lines, without LibTorch (what
+# fullcycle-view needs of lib/).
+add_library(fullcycle_trajectory
+  json_text.cc
+  trajectory_lines.cc
+  trajectory_record.cc
+  yaml_fields.cc
+)
+target_include_directories(fullcycle_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fullcycle_trajectory PUBLIC fullcycle_env yaml-cpp
+                                                  nlohmann_json::nlohmann_json)
+fullcycle_set_warnings(fullcycle_trajectory)
+
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
   config_file.cc
   env_config_yaml.cc
-  json_text.cc
   replay.cc
   report_data.cc
   report_write.cc
   trajectory_compare.cc
   trajectory_file.cc
-  trajectory_record.cc
-  yaml_fields.cc
 )
 target_include_directories(fullcycle_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fullcycle_lib PUBLIC fullcycle_env yaml-cpp nlohmann_json::nlohmann_json
-                                           spdlog::spdlog)
+target_link_libraries(fullcycle_lib PUBLIC fullcycle_trajectory yaml-cpp
+                                           nlohmann_json::nlohmann_json spdlog::spdlog)
 fullcycle_set_warnings(fullcycle_lib)
 
 # The experiment runner (trains agents/ learners, so LibTorch comes in through fullcycle_agents).

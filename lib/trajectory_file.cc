@@ -8,94 +8,60 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "lib/yaml_fields.h"
+
 namespace fullcycle::lib {
 namespace {
 
-// The deepest nesting a line may have (records nest 4 levels).
-constexpr int kMaxJsonDepth = 32;
-// The most of a parser's message kept (it quotes what it last read, which can be a whole line).
-constexpr std::size_t kMaxParseMessage = 200;
-
-std::string Where(const std::string& path, std::size_t line) {
-  return path + ":" + std::to_string(line);
-}
-
-// One line's JSON. Throws TrajectoryFileError naming `where`.
-Json ParseLine(const std::string& text, const std::string& where) {
-  const auto limit_depth = [&where](int depth, Json::parse_event_t, const Json&) {
-    if (depth > kMaxJsonDepth) {
-      throw TrajectoryFileError(where + ": nested deeper than " + std::to_string(kMaxJsonDepth) +
-                                " levels");
+// For an agent's recording (it has no fixed action list to replay), a hint at what it is for.
+std::string NoReplayHint(const Json& header) {
+  const auto generator = header.find("generator");
+  for (const char* recorder : {"fullcycle-eval", "fullcycle-train"}) {
+    if (generator != header.end() && *generator == recorder) {
+      return std::string(" (a recording of ") + recorder + "; fullcycle-view shows it)";
     }
-    return true;
-  };
-  try {
-    return Json::parse(text, limit_depth);
-  } catch (const nlohmann::json::exception& error) {
-    // A parse error or a number beyond a double (1e400).
-    std::string message = error.what();
-    if (message.size() > kMaxParseMessage) message = message.substr(0, kMaxParseMessage) + "...";
-    throw TrajectoryFileError(where + ": not JSON: " + message);
   }
-}
-
-bool IsHeader(const Json& object) {
-  if (!object.is_object()) return false;
-  const auto type = object.find("type");
-  return type != object.end() && type->is_string() && *type == "header";
+  return "";
 }
 
 }  // namespace
 
 TrajectoryFile ReadTrajectoryFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw TrajectoryFileError(path + ": cannot open the file");
   TrajectoryFile file;
-  bool have_header = false;
-  std::string text;
-  for (std::size_t line = 1; std::getline(in, text); ++line) {
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    Json object = ParseLine(text, Where(path, line));
-    if (!have_header) {
-      if (!IsHeader(object)) {
-        throw TrajectoryFileError(Where(path, line) + ": expected the header record first");
-      }
-      if (!object.contains("replay")) {
-        throw TrajectoryFileError(Where(path, line) + ": the header has no replay block");
-      }
-      try {
-        file.replay = ReplaySpecFromJson(object["replay"], Where(path, line));
-      } catch (const ConfigError& error) {
-        throw TrajectoryFileError(error.what());
-      }
-      file.header = std::move(object);
-      have_header = true;
-      continue;
+  TrajectoryLines lines = ReadTrajectoryLines(path, [&file](const Json& header,
+                                                            const std::string& where) {
+    if (!header.contains("replay")) {
+      throw TrajectoryFileError(where + ": the header has no replay block" + NoReplayHint(header));
     }
     try {
-      file.records.push_back(RecordFromJson(object, Where(path, line)));
-    } catch (const std::runtime_error& error) {
+      file.replay = ReplaySpecFromJson(header["replay"], where);
+    } catch (const ConfigError& error) {
       throw TrajectoryFileError(error.what());
     }
-  }
-  if (in.bad()) throw TrajectoryFileError(path + ": read error");
-  if (!have_header) throw TrajectoryFileError(path + ": empty file (no header record)");
+  });
+  file.header = std::move(lines.header);
+  file.records = std::move(lines.records);
   return file;
 }
 
-Json MakeHeader(const ReplaySpec& spec) {
+Json MakeBaseHeader(const EnvSection& env, std::uint64_t seed, const std::string& generator) {
   Json action_names = Json::object();
   for (std::size_t i = 0; i < kActionNames.size(); ++i) {
     action_names[std::to_string(i)] = kActionNames[i];
   }
   return {{"type", "header"},
-          {"env_id", spec.env.preset},
-          {"seed", spec.seed},
-          {"generator", "fullcycle-sim"},
-          {"config", EnvConfigToJson(spec.env.config)},
+          {"env_id", env.preset},
+          {"seed", seed},
+          {"generator", generator},
+          {"config", EnvConfigToJson(env.config)},
           {"action_names", std::move(action_names)},
-          {"frames_per_step", spec.env.config.FramesPerStep()},
-          {"replay", ReplaySpecToJson(spec)}};
+          {"frames_per_step", env.config.FramesPerStep()}};
+}
+
+Json MakeHeader(const ReplaySpec& spec) {
+  Json header = MakeBaseHeader(spec.env, spec.seed, "fullcycle-sim");
+  header["replay"] = ReplaySpecToJson(spec);
+  return header;
 }
 
 TrajectoryWriter::TrajectoryWriter(std::string path)

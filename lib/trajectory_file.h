@@ -2,23 +2,17 @@
 // read and written in the schema of highway/golden/*.jsonl.
 #pragma once
 
+#include <cstdint>
 #include <fstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "lib/json_text.h"
 #include "lib/replay.h"
+#include "lib/trajectory_lines.h"
 #include "lib/trajectory_record.h"
-#include "lib/yaml_fields.h"
 
 namespace fullcycle::lib {
-
-// A trajectory file that cannot be opened, read, parsed or written. The message is one line.
-class TrajectoryFileError : public std::runtime_error {
- public:
-  explicit TrajectoryFileError(const std::string& message) : std::runtime_error(OneLine(message)) {}
-};
 
 // A parsed trajectory file.
 struct TrajectoryFile {
@@ -27,13 +21,15 @@ struct TrajectoryFile {
   std::vector<TrajectoryRecord> records;  // every reset and step record, in file order
 };
 
-// Reads a trajectory file. Throws TrajectoryFileError ("<file>:<line>: <problem>", or
-// "<file>: <problem>" for the file as a whole) for a file that cannot be read or parsed, a bad
-// replay block included.
+// Reads a trajectory file with a replay block (ReadTrajectoryLines, then the header's `replay`).
+// Throws TrajectoryFileError ("<file>:<line>: <problem>", or "<file>: <problem>" for the file as
+// a whole) for a file that cannot be read or parsed, a missing or bad replay block included.
 TrajectoryFile ReadTrajectoryFile(const std::string& path);
 
-// The header line of a replay: the env id, seed, effective env config (highway-env key names),
-// action names, frames per step and the replay block.
+// What every header of this project's files says: the env id, the seed, the program that wrote
+// it, the effective env config (highway-env key names), the action names and frames per step.
+Json MakeBaseHeader(const EnvSection& env, std::uint64_t seed, const std::string& generator);
+// The header line of a replay: MakeBaseHeader (generator fullcycle-sim) and the replay block.
 Json MakeHeader(const ReplaySpec& spec);
 
 // Writes a trajectory file atomically: lines go to a temporary file beside `path`, Commit()
@@ -48,6 +44,7 @@ class TrajectoryWriter {
   TrajectoryWriter& operator=(const TrajectoryWriter&) = delete;
 
   void WriteHeader(const ReplaySpec& spec) { WriteLine(MakeHeader(spec)); }
+  void WriteHeader(const Json& header) { WriteLine(header); }
   void Write(const TrajectoryRecord& record) { WriteLine(RecordToJson(record)); }
   // Flushes and renames the file into place. Throws TrajectoryFileError on an I/O error.
   void Commit();

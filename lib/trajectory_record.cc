@@ -27,6 +27,7 @@ VehicleRecord MakeVehicleRecord(const env::HighwayEnv& env, const env::Vehicle& 
   record.speed_index = vehicle.speed_index;
   record.delta = vehicle.delta;
   record.timer = vehicle.timer;
+  record.obstacle = vehicle.kind == env::VehicleKind::kStatic;
   return record;
 }
 
@@ -69,6 +70,7 @@ Json VehicleToJson(const VehicleRecord& vehicle) {
   } else {
     object["delta"] = vehicle.delta;
     object["timer"] = vehicle.timer;
+    if (vehicle.obstacle) object["obstacle"] = true;
   }
   return object;
 }
@@ -78,6 +80,13 @@ Json RewardsToJson(const env::RewardTerms& terms) {
           {"right_lane_reward", terms.right_lane},
           {"high_speed_reward", terms.high_speed},
           {"on_road_reward", terms.on_road}};
+}
+
+Json AgentToJson(const AgentDecision& agent) {
+  return {{"q_values", agent.q_values},
+          {"greedy_action", agent.greedy_action},
+          {"clean_action", agent.clean_action},
+          {"perturbation", agent.perturbation}};
 }
 
 Json RngToJson(const env::NumpyRngState& state) {
@@ -114,6 +123,7 @@ class JsonFields {
     if (it == object_.end()) FailKey(key, "missing");
     return *it;
   }
+  bool Has(std::string_view key) const { return object_.contains(key); }
   JsonFields Object(std::string_view key) const { return {Get(key), where_, Path(key)}; }
   double Double(std::string_view key) const {
     const Json& value = Get(key);
@@ -188,23 +198,42 @@ VehicleRecord VehicleFromJson(const Json& object, const std::string& where, cons
   } else {
     vehicle.delta = fields.Double("delta");
     vehicle.timer = fields.Double("timer");
+    vehicle.obstacle = fields.Has("obstacle") && fields.Bool("obstacle");
   }
   return vehicle;
 }
 
-std::vector<std::vector<double>> ObsFromJson(const JsonFields& fields) {
-  const Json& obs = fields.Get("obs");
-  if (!obs.is_array()) fields.FailKey("obs", "expected a list of rows");
+// The numbers of `list`, the value at `key` or a row of it (`expected`: the message if it is
+// not a list).
+std::vector<double> NumbersFromJson(const JsonFields& fields, std::string_view key,
+                                    const Json& list, const char* expected) {
+  if (!list.is_array()) fields.FailKey(key, expected);
+  std::vector<double> values;
+  for (const auto& value : list) {
+    if (!value.is_number()) fields.FailKey(key, "expected numbers, got " + Describe(value));
+    values.push_back(value.get<double>());
+  }
+  return values;
+}
+
+// A matrix (a list of rows of numbers) at `key`, e.g. "obs".
+std::vector<std::vector<double>> MatrixFromJson(const JsonFields& fields, std::string_view key) {
+  const Json& matrix = fields.Get(key);
+  if (!matrix.is_array()) fields.FailKey(key, "expected a list of rows");
   std::vector<std::vector<double>> rows;
-  for (const auto& row : obs) {
-    if (!row.is_array()) fields.FailKey("obs", "expected a list of rows");
-    std::vector<double>& values = rows.emplace_back();
-    for (const auto& value : row) {
-      if (!value.is_number()) fields.FailKey("obs", "expected numbers, got " + Describe(value));
-      values.push_back(value.get<double>());
-    }
+  for (const auto& row : matrix) {
+    rows.push_back(NumbersFromJson(fields, key, row, "expected a list of rows"));
   }
   return rows;
+}
+
+AgentDecision AgentFromJson(const JsonFields& fields) {
+  AgentDecision agent;
+  agent.q_values = NumbersFromJson(fields, "q_values", fields.Get("q_values"), "expected a list");
+  agent.greedy_action = fields.SmallInt("greedy_action");
+  agent.clean_action = fields.SmallInt("clean_action");
+  agent.perturbation = MatrixFromJson(fields, "perturbation");
+  return agent;
 }
 
 env::NumpyRngState RngFromJson(const JsonFields& fields) {
@@ -263,6 +292,7 @@ Json RecordToJson(const TrajectoryRecord& record) {
   object["obs"] = record.obs;
   if (!reset) {
     object["reward"] = record.reward;
+    if (record.clean_reward) object["clean_reward"] = *record.clean_reward;
     object["terminated"] = record.terminated;
     object["truncated"] = record.truncated;
   }
@@ -277,6 +307,7 @@ Json RecordToJson(const TrajectoryRecord& record) {
   Json others = Json::array();
   for (const auto& vehicle : record.others) others.push_back(VehicleToJson(vehicle));
   object["others"] = std::move(others);
+  if (!reset && record.agent) object["agent"] = AgentToJson(*record.agent);
   return object;
 }
 
@@ -291,7 +322,7 @@ TrajectoryRecord RecordFromJson(const Json& object, const std::string& where) {
   const bool reset = record.type == RecordType::kReset;
   record.episode = fields.SmallInt("episode");
   record.t = fields.SmallInt("t");
-  record.obs = ObsFromJson(fields);
+  record.obs = MatrixFromJson(fields, "obs");
   const JsonFields info = fields.Object("info");
   record.info_speed = info.Double("speed");
   record.info_crashed = info.Bool("crashed");
@@ -306,6 +337,7 @@ TrajectoryRecord RecordFromJson(const Json& object, const std::string& where) {
   } else {
     record.action = fields.SmallInt("action");
     record.reward = fields.Double("reward");
+    if (fields.Has("clean_reward")) record.clean_reward = fields.Double("clean_reward");
     record.terminated = fields.Bool("terminated");
     record.truncated = fields.Bool("truncated");
     record.info_action = info.SmallInt("action");
@@ -319,6 +351,7 @@ TrajectoryRecord RecordFromJson(const Json& object, const std::string& where) {
     record.others.push_back(
         VehicleFromJson(others[i], where, "others[" + std::to_string(i) + "]", false));
   }
+  if (!reset && fields.Has("agent")) record.agent = AgentFromJson(fields.Object("agent"));
   return record;
 }
 
