@@ -13,6 +13,7 @@
 #include "lib/evaluate.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
+#include "lib/trajectory_lines.h"
 
 namespace {
 
@@ -54,12 +55,18 @@ int main(int argc, char** argv) {
       ->default_val(0.0)
       ->check(CLI::Range(0.0, 1.0));
   app.add_option("--out", out, "CSV file (default: print the CSV to stdout)");
+  auto* record =
+      app.add_option("--record", options.record_dir,
+                     "Also write each episode as a trajectory file with the agent's decisions "
+                     "(Q-values, clean vs attacked action, perturbation, obstacles) to "
+                     "DIR/episode_NNNNNN.jsonl, for fullcycle-view");
   std::string print_q;
   app.add_option("--print-q", print_q,
                  "Instead of episodes: for each row of this CSV file (one observation of obs_size "
                  "numbers per row, no header) print the online network's Q-values and its greedy "
                  "action (columns q_0..q_4, greedy_action)")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(record);
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-eval"))
     return *code;
 
@@ -87,6 +94,9 @@ int main(int argc, char** argv) {
           metrics.mean_return, static_cast<long long>(metrics.episodes), out.c_str());
     }
   } catch (const std::invalid_argument& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return fullcycle::apps::kExitBadInput;
+  } catch (const fullcycle::lib::TrajectoryFileError& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
     return fullcycle::apps::kExitBadInput;
   } catch (const fullcycle::agents::CheckpointError& error) {

@@ -53,6 +53,12 @@ int main(int argc, char** argv) {
   app.add_flag("--force", force,
                "Start over in the run directory, deleting the finished or unfinished run there");
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
+  std::int64_t record_every = 0;
+  app.add_option("--record-every", record_every,
+                 "Record every N-th episode (0, N, 2N, ...) as a trajectory file with the agent's "
+                 "decisions in <run dir>/recordings/ for fullcycle-view (0: none)")
+      ->default_val(0)
+      ->check(CLI::NonNegativeNumber);
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-train"))
     return *code;
 
@@ -70,6 +76,7 @@ int main(int argc, char** argv) {
       out.empty() ? fullcycle::lib::DefaultRunDir(config) : std::filesystem::path(out);
   options.force = force;
   options.quiet = quiet;
+  options.record_every = record_every;
   fullcycle::lib::InstallStopHandlers();
   std::signal(SIGXFSZ, SIG_IGN);  // a file size limit is a write error, reported, not a kill
   try {

@@ -33,6 +33,7 @@ target_sources(fullcycle_lib PRIVATE
   compute_setup.cc
   config_checks.cc
   csv.cc
+  episode_recorder.cc
   evaluate.cc
   experiment_config.cc
   metrics.cc

@@ -29,14 +29,27 @@ float ParseNumber(const std::string& text, const std::string& where) {
   return value;
 }
 
+// The metrics' view of an evaluation step (every step counts: there is no warm-up).
+StepSample EvaluationSample(int action, int target_lane, const env::StepResult& result) {
+  StepSample sample;
+  sample.post_warmup = true;
+  sample.reasonable = IsReasonableAction(action, target_lane, result.info.lanes_count,
+                                         result.info.rewards.on_road == 1.0);
+  sample.speed = result.info.speed;
+  sample.reward = result.reward;
+  sample.clean_reward = result.clean_reward;
+  return sample;
+}
+
 }  // namespace
 
-RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env,
-                          const EvaluationOptions& options) {
+RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env, const EvaluationOptions& options,
+                          EpisodeRecorder* recorder) {
   MetricsAccumulator metrics(options.success_rule);
   env::NumpyRng random_actions(options.seed ^ kEvalActionStream);
-  const int num_actions = env.Spec().num_actions;
+  const env::EnvSpec spec = env.Spec();
   env::ResetResult reset = env.Reset(options.seed);
+  if (recorder) recorder->BeginEpisode(0, env, reset);
   std::vector<float> obs = std::move(reset.obs);
   std::vector<float> acting_obs(obs.size());
   int target_lane = reset.info.target_lane;
@@ -45,22 +58,22 @@ RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env,
     if (options.perturb_observation) options.perturb_observation(learner, acting_obs);
     int action = learner.GreedyAction(acting_obs.data());
     if (options.epsilon > 0 && random_actions.NextDouble() < options.epsilon) {
-      action = static_cast<int>(random_actions.Integers(num_actions));
+      action = static_cast<int>(random_actions.Integers(spec.num_actions));
+    }
+    AgentDecision decision;
+    if (recorder && recorder->recording()) {
+      decision = DescribeDecision(learner, obs, acting_obs, action, spec);
     }
     env::StepResult result = env.Step(action);
-    StepSample sample;
-    sample.post_warmup = true;
-    sample.reasonable = IsReasonableAction(action, target_lane, result.info.lanes_count,
-                                           result.info.rewards.on_road == 1.0);
-    sample.speed = result.info.speed;
-    sample.reward = result.reward;
-    sample.clean_reward = result.clean_reward;
-    metrics.AddStep(sample);
+    if (recorder) recorder->Step(env, result, action, std::move(decision));
+    metrics.AddStep(EvaluationSample(action, target_lane, result));
     target_lane = result.info.target_lane;
     if (result.terminated || result.truncated) {
       metrics.EndEpisode(result.truncated, result.info.crashed, false);
+      if (recorder) recorder->EndEpisode();
       ++episode;
       reset = env.Reset(std::nullopt);
+      if (recorder && episode < options.episodes) recorder->BeginEpisode(episode, env, reset);
       obs = std::move(reset.obs);
       target_lane = reset.info.target_lane;
     } else {
@@ -84,7 +97,13 @@ RunMetrics EvaluateCheckpoint(const ExperimentConfig& config, const std::string&
   agents::LoadCheckpoint(learner, checkpoint);
   EvaluationOptions with_attacks = options;
   with_attacks.perturb_observation = CombinedObservationHook(attacked, hooks, spec);
-  return EvaluatePolicy(learner, *env, with_attacks);
+  std::unique_ptr<EpisodeRecorder> recorder;
+  if (!options.record_dir.empty()) {
+    ClearRecordings(options.record_dir);
+    recorder = std::make_unique<EpisodeRecorder>(options.record_dir, attacked,
+                                                 RecordingSource{"fullcycle-eval", checkpoint});
+  }
+  return EvaluatePolicy(learner, *env, with_attacks, recorder.get());
 }
 
 void WriteQValues(const ExperimentConfig& config, const std::string& checkpoint,

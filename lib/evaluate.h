@@ -8,6 +8,7 @@
 
 #include "agents/learner.h"
 #include "env/types.h"
+#include "lib/episode_recorder.h"
 #include "lib/experiment_config.h"
 #include "lib/metrics.h"
 
@@ -20,12 +21,16 @@ struct EvaluationOptions {
   SuccessRule success_rule = SuccessRule::kPaper;
   // Perturbs the observation the agent acts on (an observation attack), if set.
   std::function<void(agents::Learner&, std::span<float>)> perturb_observation;
+  // EvaluateCheckpoint records every episode into this directory (lib/episode_recorder.h) if
+  // set, after removing the episode files of an earlier recording there.
+  std::string record_dir;
 };
 
 // Runs the policy for options.episodes episodes on `env` and returns the five metrics over all
-// of them (mean_return included).
-RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env,
-                          const EvaluationOptions& options);
+// of them (mean_return included). A recorder, if given, sees every episode (and changes nothing
+// the evaluation computes).
+RunMetrics EvaluatePolicy(agents::Learner& learner, env::Env& env, const EvaluationOptions& options,
+                          EpisodeRecorder* recorder = nullptr);
 
 // Loads `checkpoint` into a learner of config.agent's shape and evaluates it on the config's
 // env under the config's attacks (their streams derived from options.seed, the env decorators

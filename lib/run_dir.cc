@@ -66,6 +66,7 @@ void ClearRun(const RunDir& dir) {
     fs::remove(file);
   }
   fs::remove_all(dir.Checkpoints());
+  fs::remove_all(dir.Recordings());
 }
 
 // The saved config.yaml as resolved JSON (RunDirError if it cannot be read).

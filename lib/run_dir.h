@@ -30,6 +30,8 @@ struct RunDir {
   // One line saying why the run failed (divergence or another error); absent otherwise.
   std::filesystem::path Failure() const { return root / "failed.txt"; }
   std::filesystem::path Checkpoints() const { return root / "checkpoints"; }
+  // Recorded episodes (fullcycle-train --record-every), one trajectory file each.
+  std::filesystem::path Recordings() const { return root / "recordings"; }
 };
 
 // A resumable checkpoint: checkpoints/update_<updates>_episode_<episodes>.pt.

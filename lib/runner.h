@@ -53,6 +53,8 @@ struct RunOptions {
   std::filesystem::path out_dir;  // the run directory
   bool force = false;             // overwrite a finished run
   bool quiet = false;             // no progress line
+  // Records every record_every-th episode (index 0, N, 2N, ...) into recordings/ (0: none).
+  std::int64_t record_every = 0;
 };
 
 struct RunOutcome {

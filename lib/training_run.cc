@@ -100,6 +100,13 @@ std::unique_ptr<env::Env> BuildEnv(const ExperimentConfig& config, const RunHook
   return env;
 }
 
+std::unique_ptr<EpisodeRecorder> MakeRecorder(const RunDir& dir, const ExperimentConfig& config,
+                                              std::int64_t every) {
+  if (every <= 0) return nullptr;
+  return std::make_unique<EpisodeRecorder>(dir.Recordings(), config,
+                                           RecordingSource{"fullcycle-train", ""}, every);
+}
+
 std::shared_ptr<spdlog::logger> OpenLog(const RunDir& dir) {
   auto log = spdlog::basic_logger_mt("run:" + dir.root.string(), dir.Log().string(), false);
   log->set_pattern("%Y-%m-%d %H:%M:%S.%e %l %v");
@@ -135,7 +142,8 @@ TrainingRun::TrainingRun(const ExperimentConfig& config, const RunOptions& optio
                      : kDefaultStepFactor * (config.agent.warmup + config.agent.updates)),
       start_(Clock::now()),
       episode_start_(start_),
-      last_checkpoint_time_(start_) {
+      last_checkpoint_time_(start_),
+      recorder_(MakeRecorder(dir_, config, options.record_every)) {
   log_->info("fullcycle-train {} (commit {}), config {}, seed {}", kVersion, GitCommit(),
              config.file, config.seed);
 }
@@ -216,6 +224,7 @@ void TrainingRun::TryResume(const CheckpointFile& file) {
 }
 
 void TrainingRun::BeginEpisode(env::ResetResult reset) {
+  if (recorder_) recorder_->BeginEpisode(metrics_.episodes_ended(), *env_, reset);
   obs_ = std::move(reset.obs);
   target_lane_ = reset.info.target_lane;
   next_acting_ready_ = false;
@@ -228,8 +237,10 @@ void TrainingRun::Step() {
                              " env steps without finishing the update budget (run.max_env_steps)");
   }
   const int action = ChooseAction();
+  AgentDecision decision = DescribeIfRecording(action);
   env::StepResult result = env_->Step(action);
   ++steps_;
+  if (recorder_) recorder_->Step(*env_, result, action, std::move(decision));
   Store(result, action);
   const StepSample sample = Learn(result, action);
   metrics_.AddStep(sample);
@@ -255,6 +266,12 @@ int TrainingRun::ChooseAction() {
     if (perturb_) perturb_(learner_, acting_obs_);
   }
   return learner_.Act(acting_obs_.data(), true);
+}
+
+// The decision for the recording, before the step's update changes the network.
+AgentDecision TrainingRun::DescribeIfRecording(int action) {
+  if (!recorder_ || !recorder_->recording()) return {};
+  return DescribeDecision(learner_, obs_, acting_obs_, action, spec_);
 }
 
 void TrainingRun::Store(const env::StepResult& result, int action) {
@@ -290,6 +307,7 @@ void TrainingRun::EndEpisode(const env::StepResult& result, bool clear_road) {
   const EpisodeSummary episode =
       metrics_.EndEpisode(result.truncated, result.info.crashed, clear_road);
   WriteEpisodeRow(*episodes_csv_, episode, Seconds(episode_start_));
+  if (recorder_) recorder_->EndEpisode();
   // Between two episodes: the only place a checkpoint is complete.
   const int signal = StopRequested();
   if (CheckpointDue() || signal != 0) WriteCheckpoint();

@@ -13,6 +13,7 @@
 #include "agents/learner.h"
 #include "attacks/attack_set.h"
 #include "lib/csv.h"
+#include "lib/episode_recorder.h"
 #include "lib/metrics.h"
 #include "lib/progress.h"
 #include "lib/run_dir.h"
@@ -42,6 +43,7 @@ class TrainingRun {
   void BeginEpisode(env::ResetResult reset);
   void Step();
   int ChooseAction();
+  AgentDecision DescribeIfRecording(int action);
   void Store(const env::StepResult& result, int action);
   StepSample Learn(const env::StepResult& result, int action);
   void EndEpisode(const env::StepResult& result, bool clear_road);
@@ -85,6 +87,7 @@ class TrainingRun {
   std::vector<float> next_acting_obs_;
   bool next_acting_ready_ = false;
   int target_lane_ = 0;
+  std::unique_ptr<EpisodeRecorder> recorder_;  // with options.record_every > 0
 };
 
 }  // namespace fullcycle::lib
