@@ -33,6 +33,12 @@ add_executable(fullcycle-report fullcycle_report.cc)
 target_link_libraries(fullcycle-report PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-report)
 
+# fullcycle-view: trajectory files -> one self-contained HTML page playing the episodes. Links
+# no LibTorch (fullcycle_view builds on fullcycle_trajectory, not fullcycle_lib).
+add_executable(fullcycle-view fullcycle_view.cc)
+target_link_libraries(fullcycle-view PRIVATE fullcycle_view CLI11::CLI11)
+fullcycle_set_warnings(fullcycle-view)
+
 install(TARGETS fullcycle-train fullcycle-sim fullcycle-bench fullcycle-libm-floor fullcycle-eval
-                fullcycle-report
+                fullcycle-report fullcycle-view
         RUNTIME DESTINATION bin)

@@ -11,6 +11,28 @@ target_link_libraries(fullcycle_trajectory PUBLIC fullcycle_env yaml-cpp
                                                   nlohmann_json::nlohmann_json)
 fullcycle_set_warnings(fullcycle_trajectory)
 
+# fullcycle_view: the self-contained HTML player of trajectory files (fullcycle-view). Its page
+# template (view/) is embedded at build time as C++ raw strings, see cmake/EmbedText.cmake.
+set(view_template ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html
+                  ${CMAKE_CURRENT_SOURCE_DIR}/view/page.css
+                  ${CMAKE_CURRENT_SOURCE_DIR}/view/page.js)
+set(view_template_header ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/view_template.h)
+add_custom_command(
+  OUTPUT ${view_template_header}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${view_template_header} "-DINPUTS=${view_template}"
+          -DNAMESPACE=fullcycle::lib -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${view_template} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the viewer's page template"
+  VERBATIM)
+add_library(fullcycle_view
+  episode_view.cc
+  view_page.cc
+  ${view_template_header}
+)
+target_include_directories(fullcycle_view PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(fullcycle_view PUBLIC fullcycle_trajectory)
+fullcycle_set_warnings(fullcycle_view)
+
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
   config_file.cc

@@ -5,6 +5,8 @@ fullcycle_add_test(json_text_test json_text_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(csv_test csv_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(trajectory_file_test trajectory_file_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(replay_golden_test replay_golden_test.cc LIBS fullcycle_lib)
+# The viewer's library, without LibTorch.
+fullcycle_add_test(episode_view_test episode_view_test.cc LIBS fullcycle_view)
 
 # fullcycle-sim end to end: the test runs the built binary.
 fullcycle_add_test(fullcycle_sim_test fullcycle_sim_test.cc LIBS fullcycle_lib)
