@@ -2,7 +2,8 @@
 # Installs FullCycle's build and run dependencies from Debian 12 packages (idempotent).
 # Run as root (or with sudo available). Does nothing when everything is already installed.
 # Usage: install-deps.sh [--slurm]   (--slurm: what the whole test suite needs besides: Slurm and
-# munge, for scripts/slurm-local.sh, and Python's torch, for test/python/; scripts/test.sh uses it)
+# munge, for scripts/slurm-local.sh, Python's torch, for test/python/, and Chromium, for the
+# viewer's browser test; scripts/test.sh uses it)
 set -euo pipefail
 
 packages=(
@@ -18,6 +19,7 @@ case "${1:-}" in
   --slurm)
     packages+=(slurm-wlm munge)  # a one-node cluster for sweep.sh --slurm and its test
     packages+=(python3-torch)    # test/python/checkpoint_read_test.py reads model.pt in Python
+    packages+=(chromium)         # test/scripts/viewer_test.py opens fullcycle-view's page
     ;;
   *) echo "install-deps: unknown option $1 (usage: install-deps.sh [--slurm])" >&2; exit 2 ;;
 esac

@@ -55,6 +55,17 @@ set_tests_properties(sweep_test slurm_sweep_test slurm_local_test PROPERTIES
 # The cluster takes the Slurm ports and both cores.
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
+# fullcycle-view in headless Chromium: records a tiny agent (fullcycle-train --record-every,
+# fullcycle-eval --record), writes the page, and checks the drawn positions, the readout and the
+# screenshot's pixels against the JSONL; the screenshot is kept in viewer_test/. Skipped (77)
+# only without chromium, which scripts/install-deps.sh --slurm installs.
+add_test(NAME viewer_test
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/test/scripts/viewer_test.py $<TARGET_FILE:fullcycle-train>
+    $<TARGET_FILE:fullcycle-eval> $<TARGET_FILE:fullcycle-view>
+    ${PROJECT_SOURCE_DIR}/configs/smoke.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer_test)
+set_tests_properties(viewer_test PROPERTIES LABELS scripts TIMEOUT 300 SKIP_RETURN_CODE 77
+  ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
+
 # fullcycle-train's resume, end to end (label "resume"): `kill` interrupts one run by SIGKILL at
 # many moments and by SIGTERM / SIGINT; `faults` tries a corrupted checkpoint, another config,
 # a diverging run, a full disk and an unwritable directory. Each compares with an uninterrupted run.
@@ -79,4 +90,4 @@ add_test(NAME layering_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/laye
 
 # Label "slow" (here and in the subdirectories): the tests of 10 s or more, so that
 # `ctest --preset ci -LE slow` is a fast inner loop.
-set_property(TEST sweep_test slurm_sweep_test APPEND PROPERTY LABELS slow)
+set_property(TEST sweep_test slurm_sweep_test viewer_test APPEND PROPERTY LABELS slow)
