@@ -4,6 +4,7 @@
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
                  "Record every N-th episode (0, N, 2N, ...) as a trajectory file with the agent's "
                  "decisions in <run dir>/recordings/ for fullcycle-view (0: none)")
       ->default_val(0)
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-train"))
     return *code;
 
