@@ -1,19 +1,51 @@
+# fullcycle_trajectory: trajectory records and files as JSON lines, without LibTorch (what
+# fullcycle-view needs of lib/).
+add_library(fullcycle_trajectory
+  json_text.cc
+  trajectory_lines.cc
+  trajectory_record.cc
+  yaml_fields.cc
+)
+target_include_directories(fullcycle_trajectory PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fullcycle_trajectory PUBLIC fullcycle_env yaml-cpp
+                                                  nlohmann_json::nlohmann_json)
+fullcycle_set_warnings(fullcycle_trajectory)
+
+# fullcycle_view: the self-contained HTML player of trajectory files (fullcycle-view). Its page
+# template (view/) is embedded at build time as C++ raw strings, see cmake/EmbedText.cmake.
+set(view_template ${CMAKE_CURRENT_SOURCE_DIR}/view/page.html
+                  ${CMAKE_CURRENT_SOURCE_DIR}/view/page.css
+                  ${CMAKE_CURRENT_SOURCE_DIR}/view/page.js)
+set(view_template_header ${CMAKE_CURRENT_BINARY_DIR}/generated/lib/view_template.h)
+add_custom_command(
+  OUTPUT ${view_template_header}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${view_template_header} "-DINPUTS=${view_template}"
+          -DNAMESPACE=fullcycle::lib -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  DEPENDS ${view_template} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+  COMMENT "Embedding the viewer's page template"
+  VERBATIM)
+add_library(fullcycle_view
+  episode_view.cc
+  view_page.cc
+  ${view_template_header}
+)
+target_include_directories(fullcycle_view PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_link_libraries(fullcycle_view PUBLIC fullcycle_trajectory)
+fullcycle_set_warnings(fullcycle_view)
+
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
   config_file.cc
   env_config_yaml.cc
-  json_text.cc
   replay.cc
   report_data.cc
   report_write.cc
   trajectory_compare.cc
   trajectory_file.cc
-  trajectory_record.cc
-  yaml_fields.cc
 )
 target_include_directories(fullcycle_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fullcycle_lib PUBLIC fullcycle_env yaml-cpp nlohmann_json::nlohmann_json
-                                           spdlog::spdlog)
+target_link_libraries(fullcycle_lib PUBLIC fullcycle_trajectory yaml-cpp
+                                           nlohmann_json::nlohmann_json spdlog::spdlog)
 fullcycle_set_warnings(fullcycle_lib)
 
 # The experiment runner (trains agents/ learners, so LibTorch comes in through fullcycle_agents).
@@ -23,6 +55,7 @@ target_sources(fullcycle_lib PRIVATE
   compute_setup.cc
   config_checks.cc
   csv.cc
+  episode_recorder.cc
   evaluate.cc
   experiment_config.cc
   metrics.cc
