@@ -1,8 +1,9 @@
 # Thin mains: parse CLI11 flags, load the config, call lib.
 
-# fullcycle-bench: `sim` (simulator steps/s) and `train` (learner update time).
-add_executable(fullcycle-bench fullcycle_bench.cc bench/fma_peak.cc bench/sim_bench.cc
-  bench/train_bench.cc)
+# fullcycle-bench: `sim` (simulator steps/s), `train` (learner update time) and `loop` (whole
+# training iterations).
+add_executable(fullcycle-bench fullcycle_bench.cc bench/fma_peak.cc bench/loop_bench.cc
+  bench/sim_bench.cc bench/train_bench.cc)
 target_link_libraries(fullcycle-bench PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-bench)
 

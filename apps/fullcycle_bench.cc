@@ -1,6 +1,8 @@
-// fullcycle-bench: benchmarks of the simulator (`sim`) and of the learner update (`train`).
+// fullcycle-bench: benchmarks of the simulator (`sim`), the learner (`train`) and whole training
+// iterations (`loop`).
 #include <CLI/CLI.hpp>
 
+#include "apps/bench/loop_bench.h"
 #include "apps/bench/sim_bench.h"
 #include "apps/bench/train_bench.h"
 #include "apps/cli_checks.h"
@@ -15,6 +17,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   fullcycle::apps::AddSimBenchCommand(app);
   fullcycle::apps::AddTrainBenchCommand(app);
+  fullcycle::apps::AddLoopBenchCommand(app);
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-bench"))
     return *code;
   return 0;

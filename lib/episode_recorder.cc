@@ -1,8 +1,6 @@
 // Agent recordings: one trajectory file per recorded episode, with the decision of each step.
 #include "lib/episode_recorder.h"
 
-#include <torch/torch.h>
-
 #include <cstdio>
 #include <regex>
 #include <stdexcept>
@@ -57,15 +55,8 @@ void ClearRecordings(const std::filesystem::path& dir) {
 AgentDecision DescribeDecision(agents::Learner& learner, std::span<const float> clean,
                                std::span<const float> acted, int action, const env::EnvSpec& spec) {
   AgentDecision decision;
-  std::vector<float> input(acted.begin(), acted.end());
-  {
-    torch::NoGradGuard no_grad;
-    const torch::Tensor obs =
-        torch::from_blob(input.data(), {1, static_cast<std::int64_t>(input.size())}, torch::kFloat);
-    const torch::Tensor q = learner.QValues(obs).contiguous();
-    const float* values = q.data_ptr<float>();
-    decision.q_values.assign(values, values + q.numel());
-  }
+  const float* q = learner.QValuesOf(acted.data());  // what the agent's greedy choice sees
+  decision.q_values.assign(q, q + learner.num_actions());
   decision.greedy_action = learner.GreedyAction(acted.data());
   decision.clean_action =
       action == decision.greedy_action ? learner.GreedyAction(clean.data()) : action;

@@ -13,6 +13,8 @@
 #include <fstream>
 
 #include "agents/atomic_file.h"
+#include "agents/small_gemm.h"
+#include "env/certified_pow.h"
 #include "env/highway_env.h"
 #include "env/state_io.h"
 #include "lib/stop_signal.h"
@@ -34,6 +36,13 @@ double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
 
+// The instruction-set paths the run computes with (the learner's products and the simulator's
+// pow kernels): results are reproducible for the same paths.
+std::string KernelDescription() {
+  return std::string("learner products ") + agents::GemmPathName(agents::ActiveGemmPath()) +
+         ", simulator pow " + env::PowPathName(env::AutoPowPath());
+}
+
 std::string IsoTimeNow() {
   const std::time_t now = std::time(nullptr);
   char text[32];
@@ -44,7 +53,8 @@ std::string IsoTimeNow() {
 std::string ResolvedConfigText(const ExperimentConfig& config) {
   std::string text = "# Resolved by fullcycle-train " + std::string(kVersion) + " (commit " +
                      GitCommit() + "), started " + IsoTimeNow() + ".\n# Source: " + config.file +
-                     "; every default is filled in. Loadable as a config.\n";
+                     "; every default is filled in. Loadable as a config.\n# Kernels: " +
+                     KernelDescription() + ".\n";
   return text + JsonToYamlText(ExperimentToJson(config));
 }
 
@@ -144,8 +154,8 @@ TrainingRun::TrainingRun(const ExperimentConfig& config, const RunOptions& optio
       episode_start_(start_),
       last_checkpoint_time_(start_),
       recorder_(MakeRecorder(dir_, config, options.record_every)) {
-  log_->info("fullcycle-train {} (commit {}), config {}, seed {}", kVersion, GitCommit(),
-             config.file, config.seed);
+  log_->info("fullcycle-train {} (commit {}), config {}, seed {}; kernels: {}", kVersion,
+             GitCommit(), config.file, config.seed, KernelDescription());
 }
 
 TrainingRun::~TrainingRun() { spdlog::drop(log_->name()); }

@@ -84,6 +84,12 @@ add_test(NAME checkpoint_read_test
 set_tests_properties(checkpoint_read_test PROPERTIES
   LABELS "python;slow" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# The learner's kernel paths (avx512, avx2, portable) give byte-identical runs.
+add_test(NAME kernel_paths_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/kernel_paths_test.sh
+    $<TARGET_FILE_DIR:fullcycle-train>)
+set_tests_properties(kernel_paths_test PROPERTIES LABELS scripts TIMEOUT 600)
+
 # The include layering env <- agents <- attacks <- lib <- apps, and no LibTorch in env/.
 add_test(NAME layering_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/layering_test.sh
   ${PROJECT_SOURCE_DIR})

@@ -4,10 +4,8 @@
 #include "apps/bench/train_bench.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
 #include <cstdlib>
-#include <ctime>
 #include <string>
 #include <vector>
 
@@ -20,6 +18,7 @@
 #include "apps/bench/fma_peak.h"
 #include "apps/bench/host.h"
 #include "apps/bench/median.h"
+#include "apps/bench/timing.h"
 #include "apps/cli_checks.h"
 #include "attacks/observation_attack.h"
 #include "env/numpy_rng.h"
@@ -49,55 +48,6 @@ std::vector<TrainCase> Cases() {
   dueling.network.dueling_layout = agents::DuelingLayout::kSeparateStreams;
   dueling.network.stream_hidden = {1024};
   return {{"dqn", dqn}, {"double_dqn", ddqn}, {"dueling_dqn", dueling}};
-}
-
-// Fills the buffer to warm-up with random transitions.
-void FillReplay(agents::Learner& learner, env::NumpyRng& rng) {
-  std::vector<float> obs(kObsSize);
-  std::vector<float> next_obs(kObsSize);
-  for (std::int64_t i = 0; i < learner.config().warmup; ++i) {
-    for (auto& x : obs) x = static_cast<float>(rng.Uniform(-1.0, 1.0));
-    for (auto& x : next_obs) x = static_cast<float>(rng.Uniform(-1.0, 1.0));
-    learner.Observe({obs.data(), rng.Integers(kNumActions), static_cast<float>(rng.NextDouble()),
-                     next_obs.data(), rng.NextDouble() < 0.05});
-  }
-}
-
-double ThreadCpuMs() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
-}
-
-// Wall-clock and thread-CPU milliseconds per call of `body`.
-struct Timing {
-  double wall_ms;
-  double cpu_ms;
-};
-
-template <typename F>
-Timing MsPerCall(int calls, F&& body) {
-  const double cpu_start = ThreadCpuMs();
-  const auto start = std::chrono::steady_clock::now();
-  for (int i = 0; i < calls; ++i) body();
-  const std::chrono::duration<double, std::milli> elapsed =
-      std::chrono::steady_clock::now() - start;
-  return {elapsed.count() / calls, (ThreadCpuMs() - cpu_start) / calls};
-}
-
-struct Medians {
-  double wall_ms;
-  double cpu_ms;
-};
-
-Medians MediansOf(const std::vector<Timing>& timings) {
-  std::vector<double> wall;
-  std::vector<double> cpu;
-  for (const Timing& t : timings) {
-    wall.push_back(t.wall_ms);
-    cpu.push_back(t.cpu_ms);
-  }
-  return {Median(wall), Median(cpu)};
 }
 
 struct CaseResult {
@@ -134,7 +84,7 @@ double UpdateFlops(const agents::Learner& learner) {
 CaseResult RunCase(const TrainCase& c, int updates, int trials) {
   agents::Learner learner(c.config, kObsSize, kNumActions, kSeed);
   env::NumpyRng data_rng(kSeed);
-  FillReplay(learner, data_rng);
+  FillReplayRandomly(learner, data_rng);
   agents::TextbookLearner textbook(c.config, learner.online(), learner.target());
   agents::TensorBatch batch = agents::TensorBatch::Allocate(c.config.batch_size, kObsSize);
   std::vector<float> obs(kObsSize, 0.1f);
