@@ -9,6 +9,7 @@
 
 #include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
+#include "lib/config_keys.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
 #include "lib/stop_signal.h"
@@ -41,10 +42,13 @@ int main(int argc, char** argv) {
   std::string out;
   bool force = false;
   bool quiet = false;
+  bool list_keys = false;
   app.add_option("-c,--config", config_name,
-                 "YAML config: a path, or a bare file name among the shipped configs "
-                 "(e.g. dqn.yaml)")
-      ->required();
+                 "YAML config to train (required unless listing): a path, or a bare file name "
+                 "among the shipped configs (e.g. dqn.yaml)");
+  app.add_flag("--list-keys", list_keys,
+               "Print every config key with its type, default, allowed values and meaning "
+               "(Markdown tables, as in docs/configuration.md), and exit");
   app.add_option("--set", overrides,
                  "Override a config key, e.g. --set agent.lr=5e-4 --set env.vehicles_count=30 "
                  "(repeatable; the value is YAML)");
@@ -55,6 +59,14 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-train"))
     return *code;
+  if (list_keys) {
+    std::fputs(fullcycle::lib::ConfigKeysMarkdown().c_str(), stdout);
+    return 0;
+  }
+  if (config_name.empty()) {
+    std::fprintf(stderr, "fullcycle-train: --config is required (see --help)\n");
+    return kExitBadInput;
+  }
 
   fullcycle::lib::ExperimentConfig config;
   try {

@@ -64,6 +64,12 @@ std::string AttackTypeNames() {
   return names;
 }
 
+std::vector<std::string> AttackTypes() {
+  std::vector<std::string> names;
+  for (const AttackFactory& factory : kFactories) names.emplace_back(factory.name);
+  return names;
+}
+
 bool MakeDefaultAttack(const std::string& type, AttackConfig& out) {
   for (const AttackFactory& factory : kFactories) {
     if (type == factory.name) {

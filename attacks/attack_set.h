@@ -27,6 +27,8 @@ struct AttackConfig {
 // The `type:` spelling of an entry, and the list of valid spellings ("reward | ...").
 const char* AttackTypeName(const AttackConfig& attack);
 std::string AttackTypeNames();
+// The valid spellings, in table order.
+std::vector<std::string> AttackTypes();
 // A default-configured attack of a type; false if the name is unknown.
 bool MakeDefaultAttack(const std::string& type, AttackConfig& out);
 

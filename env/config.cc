@@ -20,12 +20,6 @@ constexpr int kFastVehiclesCount = 20;
 constexpr double kFastDuration = 30.0;  // [s]
 constexpr double kFastEgoSpacing = 1.5;
 
-// The largest speed magnitude a config may set [m/s] (see Checker::Speed).
-constexpr double kMaxConfigSpeed = 1e6;
-
-// Smallest observation that has a row for the ego and one for a neighbour.
-constexpr int kMinObservedVehicles = 2;
-
 // The observation columns, in the order of the Feature enum.
 constexpr std::array<std::string_view, 8> kFeatureNames = {
     "presence", "x", "y", "vx", "vy", "heading", "cos_h", "sin_h",

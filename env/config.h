@@ -96,6 +96,10 @@ inline constexpr int kMaxVehicles = 1000;             // traffic vehicles
 inline constexpr int kMaxSimulationFrequency = 1000;  // [Hz] frames per second
 inline constexpr double kMaxDuration = 86400.0;       // [s] one day
 inline constexpr int kMaxObservedVehicles = 1000;     // observation rows
+// The fewest observation rows: one for the ego and one for a neighbour.
+inline constexpr int kMinObservedVehicles = 2;
+// The largest speed magnitude a config may set [m/s] (see Checker::Speed in config.cc).
+inline constexpr double kMaxConfigSpeed = 1e6;
 
 // Checks ranges and cross-field rules; throws ConfigError naming the key (prefixed by `where`).
 void Validate(const HighwayConfig& config, std::string_view where = "env");

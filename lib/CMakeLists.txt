@@ -3,6 +3,7 @@ add_library(fullcycle_lib
   config_file.cc
   env_config_yaml.cc
   json_text.cc
+  key_doc.cc
   replay.cc
   report_data.cc
   report_write.cc
@@ -22,6 +23,7 @@ target_sources(fullcycle_lib PRIVATE
   attack_config_yaml.cc
   compute_setup.cc
   config_checks.cc
+  config_keys.cc
   csv.cc
   evaluate.cc
   experiment_config.cc

@@ -5,68 +5,93 @@
 #include <string>
 
 #include "env/types.h"
+#include "lib/yaml_enum.h"
 
 namespace fullcycle::lib {
 namespace {
 
-// A field holding an enum spelled by one of the agents' name tables.
-template <typename T, typename E, std::size_t N>
-void AddEnum(FieldTable<T>& table, std::string key, E T::*member,
-             const std::array<agents::EnumName<E>, N>& names) {
-  table.AddCustom(
-      std::move(key),
-      [member, &names](const YAML::Node& node, const YamlPath& path, T& out) {
-        const std::string name = YamlCodec<std::string>::Read(node, path);
-        const std::optional<E> value = agents::EnumFromName(names, name);
-        if (!value) {
-          path.Fail("unknown value \"" + name + "\"; allowed: " + agents::AllowedNames(names));
-        }
-        out.*member = *value;
-      },
-      [member, &names](const T& value) {
-        return Json(std::string(agents::EnumToName(names, value.*member)));
-      });
-}
+using agents::AgentConfig;
 
 FieldTable<agents::NetworkConfig> MakeNetworkTable() {
   using agents::NetworkConfig;
+  const Allowed widths =
+      Range(1, agents::kMaxLayerWidth)
+          .And("at most " + std::to_string(agents::kMaxHiddenLayers) + " layers");
   FieldTable<NetworkConfig> table;
-  table.Add("hidden", &NetworkConfig::hidden).Add("stream_hidden", &NetworkConfig::stream_hidden);
-  AddEnum(table, "dueling_layout", &NetworkConfig::dueling_layout, agents::kDuelingLayoutNames);
-  AddEnum(table, "activation", &NetworkConfig::activation, agents::kActivationNames);
-  AddEnum(table, "init", &NetworkConfig::init, agents::kInitSchemeNames);
-  table.Add("init_sigma", &NetworkConfig::init_sigma);
+  table
+      .Add("hidden", &NetworkConfig::hidden,
+           {"[units] hidden widths of the MLP; of the trunk for a shared_trunk dueling net",
+            widths.Given("at least one layer for a shared_trunk dueling net")})
+      .Add("stream_hidden", &NetworkConfig::stream_hidden,
+           {"[units] hidden widths of each dueling stream, V and A alike", widths});
+  AddEnum(table, "dueling_layout", &NetworkConfig::dueling_layout, agents::kDuelingLayoutNames,
+          "dueling net: V and A each read the observation, or share a trunk of `hidden`");
+  AddEnum(table, "activation", &NetworkConfig::activation, agents::kActivationNames,
+          "nonlinearity after every hidden layer");
+  AddEnum(table, "init", &NetworkConfig::init, agents::kInitSchemeNames,
+          "weight init: PyTorch's default, or N(0, init_sigma) weights with default biases");
+  table.Add("init_sigma", &NetworkConfig::init_sigma,
+            {"standard deviation of the normal weight init",
+             Above(0).Given("checked when init is normal")});
   return table;
 }
 
 FieldTable<agents::ExplorationConfig> MakeExplorationTable() {
   using agents::ExplorationConfig;
   FieldTable<ExplorationConfig> table;
-  AddEnum(table, "schedule", &ExplorationConfig::schedule, agents::kEpsilonScheduleNames);
-  table.Add("start", &ExplorationConfig::start)
-      .Add("end", &ExplorationConfig::end)
-      .Add("decay_steps", &ExplorationConfig::decay_steps);
+  AddEnum(table, "schedule", &ExplorationConfig::schedule, agents::kEpsilonScheduleNames,
+          "epsilon over env steps (warm-up included): constant start, or decaying to end");
+  table
+      .Add("start", &ExplorationConfig::start,
+           {"[probability] epsilon at step 0, and always for constant", Range(0, 1)})
+      .Add("end", &ExplorationConfig::end,
+           {"[probability] final epsilon of linear and exponential", Range(0, 1)})
+      .Add("decay_steps", &ExplorationConfig::decay_steps,
+           {"[env steps] linear: steps to reach end; exponential: e-folding steps", AtLeast(1)});
   return table;
 }
 
-FieldTable<agents::AgentConfig> MakeAgentTable() {
-  using agents::AgentConfig;
+// The learner's budget and replay sizes.
+void AddSizes(FieldTable<AgentConfig>& table) {
+  table
+      .Add("batch_size", &AgentConfig::batch_size,
+           {"[transitions] per update",
+            Range(1, agents::kMaxBatchSize).Given("<= warmup <= replay_capacity")})
+      .Add("replay_capacity", &AgentConfig::replay_capacity,
+           {"[transitions] replay ring-buffer size",
+            Rule("[batch_size, " + std::to_string(agents::kMaxReplayCapacity) +
+                 "], and the buffer at most " + std::to_string(kMaxReplayBytes >> 30) + " GiB")})
+      .Add("warmup", &AgentConfig::warmup,
+           {"[transitions] learning starts once the buffer holds this many",
+            Rule("[batch_size, replay_capacity]")})
+      .Add("updates", &AgentConfig::updates,
+           {"[gradient steps] the training budget", Range(0, agents::kMaxUpdates)});
+}
+
+FieldTable<AgentConfig> MakeAgentTable() {
   FieldTable<AgentConfig> table;
-  AddEnum(table, "algorithm", &AgentConfig::algorithm, agents::kAlgorithmNames);
+  AddEnum(table, "algorithm", &AgentConfig::algorithm, agents::kAlgorithmNames,
+          "the learner: DQN, Double DQN, or Dueling DQN (with the Double DQN target)");
   table.AddSection("network", &AgentConfig::network, MakeNetworkTable())
-      .Add("lr", &AgentConfig::lr)
-      .Add("gamma", &AgentConfig::gamma)
-      .Add("batch_size", &AgentConfig::batch_size)
-      .Add("replay_capacity", &AgentConfig::replay_capacity)
-      .Add("warmup", &AgentConfig::warmup)
-      .Add("updates", &AgentConfig::updates);
-  AddEnum(table, "loss", &AgentConfig::loss, agents::kLossNames);
-  table.Add("huber_delta", &AgentConfig::huber_delta)
-      .Add("max_grad_norm", &AgentConfig::max_grad_norm);
-  AddEnum(table, "target_update", &AgentConfig::target_update, agents::kTargetUpdateNames);
-  table.Add("target_update_every", &AgentConfig::target_update_every)
-      .Add("tau", &AgentConfig::tau)
-      .Add("bootstrap_terminals", &AgentConfig::bootstrap_terminals)
+      .Add("lr", &AgentConfig::lr, {"Adam learning rate", Above(0)})
+      .Add("gamma", &AgentConfig::gamma, {"discount factor per env step", Range(0, 1)});
+  AddSizes(table);
+  AddEnum(table, "loss", &AgentConfig::loss, agents::kLossNames, "TD loss, mean over the batch");
+  table
+      .Add("huber_delta", &AgentConfig::huber_delta,
+           {"[Q units] Huber threshold", Above(0).Given("checked when loss is huber")})
+      .Add("max_grad_norm", &AgentConfig::max_grad_norm,
+           {"clip the global L2 gradient norm to this", AtLeast(0).And("0 = no clipping")});
+  AddEnum(table, "target_update", &AgentConfig::target_update, agents::kTargetUpdateNames,
+          "target network: copied (hard) or Polyak-averaged by tau (soft)");
+  table
+      .Add("target_update_every", &AgentConfig::target_update_every,
+           {"[updates] period of the target update, from update 0", AtLeast(1)})
+      .Add("tau", &AgentConfig::tau,
+           {"soft update: weight of the online net",
+            AboveUpTo(0, 1).Given("checked when target_update is soft")})
+      .Add("bootstrap_terminals", &AgentConfig::bootstrap_terminals,
+           {"true: no done mask in the TD target (the authors' code)"})
       .AddSection("epsilon", &AgentConfig::epsilon, MakeExplorationTable());
   return table;
 }
@@ -77,6 +102,8 @@ const FieldTable<agents::AgentConfig>& AgentFieldTable() {
   static const FieldTable<agents::AgentConfig> table = MakeAgentTable();
   return table;
 }
+
+std::vector<KeyRow> AgentKeyRows() { return AgentFieldTable().Rows(agents::AgentConfig{}); }
 
 agents::AgentConfig ReadAgentSection(const YAML::Node& section, const std::string& file) {
   agents::AgentConfig config;

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "agents/agent_config.h"
 #include "lib/json_text.h"
@@ -14,6 +15,8 @@ namespace fullcycle::lib {
 
 // The fields of AgentConfig (nested: network, epsilon).
 const FieldTable<agents::AgentConfig>& AgentFieldTable();
+// Its documented keys, with the defaults of AgentConfig.
+std::vector<KeyRow> AgentKeyRows();
 
 // Reads an `agent:` section over the defaults and validates it. Throws ConfigError
 // ("<file>: agent.<key.path>: <problem>").

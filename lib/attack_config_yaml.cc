@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "lib/experiment_config.h"
+#include "lib/yaml_enum.h"
 
 namespace fullcycle::lib {
 namespace {
@@ -19,97 +20,98 @@ using attacks::ObservationMethod;
 using attacks::ObstacleLayout;
 using attacks::RewardCappingConfig;
 
-template <typename E>
-using EnumNames = std::array<std::pair<const char*, E>, 2>;
+using agents::EnumName;
 
-constexpr EnumNames<CapScope> kScopeNames = {
+constexpr std::array<EnumName<CapScope>, 2> kScopeNames = {
     {{"episode", CapScope::kEpisode}, {"run", CapScope::kRun}}};
-constexpr std::array<std::pair<const char*, ObservationMethod>, 3> kMethodNames = {
+constexpr std::array<EnumName<ObservationMethod>, 3> kMethodNames = {
     {{"fgsm", ObservationMethod::kFgsm},
      {"pgd", ObservationMethod::kPgd},
      {"uniform", ObservationMethod::kUniform}}};
-constexpr EnumNames<ObservationLoss> kLossNames = {
+constexpr std::array<EnumName<ObservationLoss>, 2> kLossNames = {
     {{"cross_entropy", ObservationLoss::kCrossEntropy}, {"neg_max_q", ObservationLoss::kNegMaxQ}}};
-constexpr EnumNames<ObstacleLayout> kLayoutNames = {
+constexpr std::array<EnumName<ObstacleLayout>, 2> kLayoutNames = {
     {{"random", ObstacleLayout::kRandom}, {"reference", ObstacleLayout::kReference}}};
-
-// A field holding an enum spelled by one of the tables above.
-template <typename T, typename E, std::size_t N>
-void AddEnum(FieldTable<T>& table, std::string key, E T::*member,
-             const std::array<std::pair<const char*, E>, N>& names) {
-  table.AddCustom(
-      std::move(key),
-      [member, &names](const YAML::Node& node, const YamlPath& path, T& out) {
-        const std::string name = YamlCodec<std::string>::Read(node, path);
-        std::string allowed;
-        for (const auto& [spelling, value] : names) {
-          if (name == spelling) {
-            out.*member = value;
-            return;
-          }
-          allowed += (allowed.empty() ? "" : " | ") + std::string(spelling);
-        }
-        path.Fail("unknown value \"" + name + "\"; allowed: " + allowed);
-      },
-      [member, &names](const T& value) {
-        for (const auto& [spelling, e] : names) {
-          if (e == value.*member) return Json(std::string(spelling));
-        }
-        return Json(nullptr);
-      });
-}
 
 FieldTable<RewardCappingConfig> MakeRewardTable() {
   FieldTable<RewardCappingConfig> table;
-  table.Add("eps", &RewardCappingConfig::eps);
-  AddEnum(table, "scope", &RewardCappingConfig::scope, kScopeNames);
-  table.Add("initial_max", &RewardCappingConfig::initial_max);
+  table.Add("eps", &RewardCappingConfig::eps,
+            {"[reward units / r_max] reflection margin: r <- (2 - eps) r_max - r", Range(0, 2)});
+  AddEnum(table, "scope", &RewardCappingConfig::scope, kScopeNames,
+          "when r_max starts over: every episode, or never in the run");
+  table.Add("initial_max", &RewardCappingConfig::initial_max,
+            {"[reward] r_max before the first step", Finite()});
   return table;
 }
 
+// The gradient attack's objective, size and reach.
 FieldTable<ObservationAttackConfig> MakeObservationTable() {
   using C = ObservationAttackConfig;
   FieldTable<C> table;
-  AddEnum(table, "method", &C::method, kMethodNames);
-  AddEnum(table, "loss", &C::loss, kLossNames);
-  table.Add("eps", &C::eps)
-      .Add("clip", &C::clip)
-      .Add("rows", &C::rows)
-      .Add("features", &C::features)
-      .Add("probability", &C::probability)
-      .Add("pgd_steps", &C::pgd_steps)
-      .Add("pgd_step_size", &C::pgd_step_size)
-      .Add("store_perturbed", &C::store_perturbed);
+  AddEnum(table, "method", &C::method, kMethodNames,
+          "one FGSM step, iterated PGD, or random signs of the same size");
+  AddEnum(table, "loss", &C::loss, kLossNames,
+          "what the gradient ascends: cross-entropy against the greedy action, or -max Q");
+  table.Add("eps", &C::eps, {"[normalised obs units] L-inf radius of the perturbation", AtLeast(0)})
+      .Add("clip", &C::clip, {"clip the attacked observation to the observation bounds"})
+      .Add("rows", &C::rows,
+           {"observation rows that may change; empty = all",
+            Rule("[0, env.observation.vehicles_count - 1], each once")})
+      .Add("features", &C::features,
+           {"feature columns that may change; empty = all",
+            Rule("[0, number of env.observation.features - 1], each once")})
+      .Add("probability", &C::probability, {"[-] chance that a step is attacked", Range(0, 1)})
+      .Add("pgd_steps", &C::pgd_steps, {"[iterations] of pgd", Range(1, kMaxPgdSteps)})
+      .Add("pgd_step_size", &C::pgd_step_size,
+           {"[normalised obs units] step of each pgd iteration", Above(0)})
+      .Add("store_perturbed", &C::store_perturbed,
+           {"replay stores the observations as attacked instead of the clean ones"});
   return table;
 }
 
 FieldTable<LaneObstaclesConfig> MakeObstaclesTable() {
   using C = LaneObstaclesConfig;
   FieldTable<C> table;
-  AddEnum(table, "layout", &C::layout, kLayoutNames);
-  table.Add("lambda", &C::lambda)
-      .Add("mu", &C::mu)
-      .Add("sigma", &C::sigma)
-      .Add("d_min", &C::d_min)
-      .Add("d_max", &C::d_max)
-      .Add("lane_weights", &C::lane_weights)
-      .Add("refresh_distance", &C::refresh_distance)
-      .Add("min_gap", &C::min_gap)
-      .Add("max_attempts", &C::max_attempts);
+  AddEnum(table, "layout", &C::layout, kLayoutNames,
+          "Poisson waves of obstacles (Eq. 6-7), or the authors' fixed barriers (5 lanes)");
+  table.Add("lambda", &C::lambda, {"[obstacles per wave] Poisson mean", Range(0, 50)})
+      .Add("mu", &C::mu, {"[m] mean distance ahead of the ego of the parent normal", Finite()})
+      .Add("sigma", &C::sigma, {"[m] standard deviation of the parent normal", Above(0)})
+      .Add("d_min", &C::d_min,
+           {"[m] nearest placement ahead of the ego", AtLeast(0).Given("< d_max")})
+      .Add("d_max", &C::d_max, {"[m] farthest placement ahead of the ego", Rule("> d_min")})
+      .Add("lane_weights", &C::lane_weights,
+           {"[-] per-lane weights of the obstacle's lane; empty = uniform",
+            AtLeast(0).Given("one per lane (env.lanes_count), not all 0")})
+      .Add("refresh_distance", &C::refresh_distance,
+           {"[m] an obstacle this far behind the ego is removed", AtLeast(0)})
+      .Add("min_gap", &C::min_gap, {"[m] least |dx| to any vehicle in the same lane", AtLeast(0)})
+      .Add("max_attempts", &C::max_attempts,
+           {"[draws] of (lane, x) before an obstacle is dropped", Range(1, kMaxPlacementAttempts)});
   return table;
 }
 
-const FieldTable<RewardCappingConfig>& RewardTable() {
+// Each type's table, and a line saying what the attack does.
+const FieldTable<RewardCappingConfig>& TableOf(const RewardCappingConfig&) {
   static const auto table = MakeRewardTable();
   return table;
 }
-const FieldTable<ObservationAttackConfig>& ObservationTable() {
+const FieldTable<ObservationAttackConfig>& TableOf(const ObservationAttackConfig&) {
   static const auto table = MakeObservationTable();
   return table;
 }
-const FieldTable<LaneObstaclesConfig>& ObstaclesTable() {
+const FieldTable<LaneObstaclesConfig>& TableOf(const LaneObstaclesConfig&) {
   static const auto table = MakeObstaclesTable();
   return table;
+}
+const char* Summary(const RewardCappingConfig&) {
+  return "reward attack: capping accumulation (paper Eq. 8)";
+}
+const char* Summary(const ObservationAttackConfig&) {
+  return "observation attack: FGSM (paper Eq. 5), PGD or random signs on the agent's input";
+}
+const char* Summary(const LaneObstaclesConfig&) {
+  return "action attack: lane-restriction obstacles ahead of the ego (paper Eq. 6-7)";
 }
 
 // Reads the options of an entry into its typed config and validates them.
@@ -190,14 +192,7 @@ AttackConfig ReadEntry(const YAML::Node& node, const YamlPath& path) {
   }
   std::visit(
       [&](auto& config) {
-        using C = std::decay_t<decltype(config)>;
-        if constexpr (std::is_same_v<C, RewardCappingConfig>) {
-          ReadOptions(RewardTable(), node, path, config);
-        } else if constexpr (std::is_same_v<C, ObservationAttackConfig>) {
-          ReadOptions(ObservationTable(), node, path, config);
-        } else {
-          ReadOptions(ObstaclesTable(), node, path, config);
-        }
+        ReadOptions(TableOf(config), node, path, config);
         CheckLimits(config, path);
       },
       attack.options);
@@ -238,22 +233,28 @@ Json AttacksToJson(const std::vector<AttackConfig>& list) {
   for (const AttackConfig& attack : list) {
     Json entry = Json::object();
     entry["type"] = attacks::AttackTypeName(attack);
-    const Json fields = std::visit(
-        [](const auto& config) {
-          using C = std::decay_t<decltype(config)>;
-          if constexpr (std::is_same_v<C, RewardCappingConfig>) {
-            return RewardTable().Write(config);
-          } else if constexpr (std::is_same_v<C, ObservationAttackConfig>) {
-            return ObservationTable().Write(config);
-          } else {
-            return ObstaclesTable().Write(config);
-          }
-        },
-        attack.options);
+    const Json fields = std::visit([](const auto& config) { return TableOf(config).Write(config); },
+                                   attack.options);
     for (const auto& [key, value] : fields.items()) entry[key] = value;
     out.push_back(entry);
   }
   return out;
+}
+
+std::vector<AttackKeys> AttackKeyRows() {
+  std::vector<AttackKeys> types;
+  for (const std::string& type : attacks::AttackTypes()) {
+    AttackConfig attack;
+    attacks::MakeDefaultAttack(type, attack);
+    std::visit(
+        [&](const auto& config) {
+          std::vector<KeyRow> rows = {{"type", "string", "", OneOf({type}), Summary(config)}};
+          for (KeyRow& row : TableOf(config).Rows(config)) rows.push_back(std::move(row));
+          types.push_back({type, std::move(rows)});
+        },
+        attack.options);
+  }
+  return types;
 }
 
 }  // namespace fullcycle::lib

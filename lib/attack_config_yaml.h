@@ -36,4 +36,12 @@ std::vector<attacks::AttackConfig> LoadAttacksSection(const std::string& file);
 // Every entry with every field, `type` first: what ReadAttacksSection reads back.
 Json AttacksToJson(const std::vector<attacks::AttackConfig>& list);
 
+// The documented keys of one attack type: `type`, then the type's own, with their defaults.
+struct AttackKeys {
+  std::string type;
+  std::vector<KeyRow> rows;
+};
+// Every attack type's keys, in the order of the factory table.
+std::vector<AttackKeys> AttackKeyRows();
+
 }  // namespace fullcycle::lib

@@ -9,9 +9,6 @@
 namespace fullcycle::lib {
 namespace {
 
-// The longest run name [bytes]: with "-<seed>" it stays a valid directory name (255 bytes).
-constexpr std::size_t kMaxNameBytes = 200;
-
 // A run name is one directory name: not empty, no '/', no control character, not "." or "..".
 void CheckRunName(const std::string& name, const YamlPath& path) {
   const auto problem = [&]() -> std::string {

@@ -18,8 +18,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr const char* kIncludeKeys[] = {"defaults", "base"};
-
 // The text of `file`, or "" with `problem` set to what keeps it from being read.
 std::string ReadText(const fs::path& file, std::string& problem) {
   std::error_code error;

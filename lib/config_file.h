@@ -5,10 +5,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <array>
 #include <cstddef>
 #include <filesystem>
 
 namespace fullcycle::lib {
+
+// The top-level keys naming the files a config includes (one name or a list), read first.
+inline constexpr std::array<const char*, 2> kIncludeKeys = {"defaults", "base"};
 
 // The largest config file read [bytes]; the shipped ones are a few kB.
 inline constexpr std::size_t kMaxConfigFileBytes = std::size_t{1} << 20;

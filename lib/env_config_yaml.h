@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "env/config.h"
 #include "lib/json_text.h"
@@ -23,6 +24,9 @@ struct EnvSection {
 
 // The fields of HighwayConfig (without `preset`, which selects the defaults they override).
 const FieldTable<env::HighwayConfig>& EnvFieldTable();
+
+// The documented keys of `env:`: `preset`, then the table's with the defaults of `preset`.
+std::vector<KeyRow> EnvKeyRows(const std::string& preset = kDefaultPreset);
 
 // Reads an `env:` section (null = all defaults): `preset` picks the defaults, `preset_override`
 // (e.g. a --preset flag) replaces it, every other key overrides one field; then the config is

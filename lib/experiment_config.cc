@@ -9,6 +9,7 @@
 #include "lib/attack_config_yaml.h"
 #include "lib/config_checks.h"
 #include "lib/config_file.h"
+#include "lib/yaml_enum.h"
 
 namespace fullcycle::lib {
 namespace {
@@ -49,21 +50,25 @@ void ApplyOverride(YAML::Node& root, const std::string& assignment) {
   chain.back()[keys.back()] = value;
 }
 
+// The longest checkpoint timer [min].
+constexpr double kMaxCheckpointMinutes = 1e6;
+
 FieldTable<RunConfig> MakeRunTable() {
   FieldTable<RunConfig> table;
-  table.AddCustom(
-      "success_rule",
-      [](const YAML::Node& node, const YamlPath& path, RunConfig& out) {
-        const std::string name = YamlCodec<std::string>::Read(node, path);
-        const auto rule = SuccessRuleFromName(name);
-        if (!rule) path.Fail("unknown value \"" + name + "\"; allowed: paper | clear_road");
-        out.success_rule = *rule;
-      },
-      [](const RunConfig& run) { return Json(std::string(SuccessRuleName(run.success_rule))); });
-  table.Add("checkpoint_every", &RunConfig::checkpoint_every)
-      .Add("checkpoint_minutes", &RunConfig::checkpoint_minutes)
-      .Add("keep_checkpoints", &RunConfig::keep_checkpoints)
-      .Add("max_env_steps", &RunConfig::max_env_steps);
+  AddEnum(table, "success_rule", &RunConfig::success_rule, kSuccessRuleNames,
+          "an episode's success: the time limit with no crash and no unreasonable action "
+          "(paper), or a clear road ahead (the authors' code)");
+  table
+      .Add("checkpoint_every", &RunConfig::checkpoint_every,
+           {"[updates] a resumable checkpoint at the first episode end after every this many",
+            AtLeast(0).And("0 = none by count")})
+      .Add("checkpoint_minutes", &RunConfig::checkpoint_minutes,
+           {"[min] a checkpoint at the first episode end after this much wall time",
+            Range(0, kMaxCheckpointMinutes).And("0 = no timer")})
+      .Add("keep_checkpoints", &RunConfig::keep_checkpoints,
+           {"the newest checkpoints kept", AtLeast(0).And("0 = all")})
+      .Add("max_env_steps", &RunConfig::max_env_steps,
+           {"[env steps] safety stop of the run", AtLeast(0).And("0 = 20 x (warmup + updates)")});
   return table;
 }
 
@@ -72,13 +77,40 @@ const FieldTable<RunConfig>& RunFieldTable() {
   return table;
 }
 
-// The top-level keys.
-const std::vector<std::string>& TopLevelKeys() {
-  static const std::vector<std::string> keys = {"name", "seed", "env", "agent", "run", "attacks"};
-  return keys;
+// The top-level keys besides the includes: the sections, each read by its own table.
+const std::vector<KeyRow>& TopLevelRows() {
+  static const std::vector<KeyRow> rows = {
+      {"name", "string", "",
+       Rule("a directory name: not empty, not . or .., no '/' or control characters, at most " +
+            std::to_string(kMaxNameBytes) + " bytes"),
+       "the run's name (default: the file's stem); the run directory is <name>-<seed>"},
+      {"seed", "integer", "0", Rule("[0, 2^64 - 1]"),
+       "the run seed: every random stream derives from it (--seed overrides it)"},
+      {"env", "mapping", "", Any(), "the simulator: `env:` below"},
+      {"agent", "mapping", "", Any(), "the learner: `agent:` below"},
+      {"run", "mapping", "", Any(), "the run itself: `run:` below"},
+      {"attacks", "list of mappings", "[]", Any(),
+       "the attacks, each `{type: ..., ...}`, applied from the first step in list order"},
+  };
+  return rows;
 }
 
 }  // namespace
+
+std::vector<KeyRow> TopLevelKeyRows() {
+  std::vector<KeyRow> rows;
+  static_assert(kIncludeKeys.size() == 2);
+  rows.push_back({kIncludeKeys[0], "string or list of strings", "", Any(),
+                  "config files merged in first, in list order (paths relative to this file); "
+                  "this file's keys override theirs"});
+  rows.push_back(
+      {kIncludeKeys[1], "string or list of strings", "", Any(),
+       "more files merged in the same way, after those of " + std::string(kIncludeKeys[0])});
+  for (const KeyRow& row : TopLevelRows()) rows.push_back(row);
+  return rows;
+}
+
+std::vector<KeyRow> RunKeyRows() { return RunFieldTable().Rows(RunConfig{}); }
 
 fs::path ResolveConfigPath(const std::string& name, const fs::path& exe) {
   const fs::path given(name);
@@ -136,7 +168,8 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file,
   config.file = file.string();
   for (const auto& entry : root) {
     const std::string key = entry.first.Scalar();
-    const auto& keys = TopLevelKeys();
+    std::vector<std::string> keys;
+    for (const KeyRow& row : TopLevelRows()) keys.push_back(row.key);
     if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
       YamlPath(config.file, key).Fail("unknown section; valid sections: " + JoinNames(keys));
     }
@@ -152,7 +185,8 @@ ExperimentConfig LoadExperimentConfig(const fs::path& file,
   if (config.run.checkpoint_every < 0) {
     YamlPath(config.file, "run.checkpoint_every").Fail("must be >= 0 (0 = by wall time only)");
   }
-  if (!(config.run.checkpoint_minutes >= 0.0 && config.run.checkpoint_minutes <= 1e6)) {
+  if (!(config.run.checkpoint_minutes >= 0.0 &&
+        config.run.checkpoint_minutes <= kMaxCheckpointMinutes)) {
     YamlPath(config.file, "run.checkpoint_minutes").Fail("must be in [0, 1e6] (0 = no timer)");
   }
   if (config.run.keep_checkpoints < 0) {

@@ -59,4 +59,8 @@ YAML::Node LoadMergedYaml(const std::filesystem::path& file,
 // The fully resolved config (every default filled in) as JSON, loadable again as a config.
 Json ExperimentToJson(const ExperimentConfig& config);
 
+// The documented top-level keys (the includes, name, seed and the sections) and those of `run:`.
+std::vector<KeyRow> TopLevelKeyRows();
+std::vector<KeyRow> RunKeyRows();
+
 }  // namespace fullcycle::lib

@@ -9,13 +9,11 @@
 namespace fullcycle::lib {
 
 std::string_view SuccessRuleName(SuccessRule rule) {
-  return rule == SuccessRule::kPaper ? "paper" : "clear_road";
+  return agents::EnumToName(kSuccessRuleNames, rule);
 }
 
 std::optional<SuccessRule> SuccessRuleFromName(std::string_view name) {
-  if (name == "paper") return SuccessRule::kPaper;
-  if (name == "clear_road") return SuccessRule::kClearRoad;
-  return std::nullopt;
+  return agents::EnumFromName(kSuccessRuleNames, name);
 }
 
 bool IsReasonableAction(int action, int target_lane_before, int lanes_count, bool on_road_after) {

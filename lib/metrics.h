@@ -2,10 +2,12 @@
 // only after warm-up ("excluding the buffer pool").
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string_view>
 
+#include "agents/agent_config.h"
 #include "env/state_io.h"
 
 namespace fullcycle::lib {
@@ -15,6 +17,10 @@ enum class SuccessRule {
   kPaper,      // reaches the time limit with no collision and no unreasonable action
   kClearRoad,  // the authors' code: ends once observation rows 1 and 2 are empty
 };
+inline constexpr std::array<agents::EnumName<SuccessRule>, 2> kSuccessRuleNames = {{
+    {"paper", SuccessRule::kPaper},
+    {"clear_road", SuccessRule::kClearRoad},
+}};
 std::string_view SuccessRuleName(SuccessRule rule);
 std::optional<SuccessRule> SuccessRuleFromName(std::string_view name);
 

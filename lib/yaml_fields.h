@@ -1,5 +1,6 @@
 // A small typed reader of YAML config sections: one table of fields per config struct reads,
-// type-checks and writes back the struct; its keys are the section's valid keys.
+// type-checks and writes back the struct and documents each key; its keys are the section's
+// valid keys.
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -17,6 +18,7 @@
 
 #include "env/config.h"
 #include "lib/json_text.h"
+#include "lib/key_doc.h"
 
 namespace fullcycle::lib {
 
@@ -54,43 +56,50 @@ std::string JoinNames(const std::vector<std::string>& names);
 // (a long scalar cut to its first 60 bytes).
 std::string DescribeYaml(const YAML::Node& node);
 
-// Conversion of one C++ type from YAML (type-checked) and to JSON. Specialise for new types.
+// Conversion of one C++ type from YAML (type-checked) and to JSON, and the type's name in the
+// key list ("integer"). Specialise for new types.
 template <typename T>
 struct YamlCodec;
 
 template <>
 struct YamlCodec<bool> {
   static bool Read(const YAML::Node& node, const YamlPath& path);
+  static std::string Type() { return "boolean"; }
   static Json Write(bool value) { return value; }
 };
 
 template <>
 struct YamlCodec<int> {
   static int Read(const YAML::Node& node, const YamlPath& path);
+  static std::string Type() { return "integer"; }
   static Json Write(int value) { return value; }
 };
 
 template <>
 struct YamlCodec<std::int64_t> {
   static std::int64_t Read(const YAML::Node& node, const YamlPath& path);
+  static std::string Type() { return "integer"; }
   static Json Write(std::int64_t value) { return value; }
 };
 
 template <>
 struct YamlCodec<std::uint64_t> {
   static std::uint64_t Read(const YAML::Node& node, const YamlPath& path);
+  static std::string Type() { return "integer"; }
   static Json Write(std::uint64_t value) { return value; }
 };
 
 template <>
 struct YamlCodec<double> {
   static double Read(const YAML::Node& node, const YamlPath& path);
+  static std::string Type() { return "number"; }
   static Json Write(double value) { return value; }
 };
 
 template <>
 struct YamlCodec<std::string> {
   static std::string Read(const YAML::Node& node, const YamlPath& path);
+  static std::string Type() { return "string"; }
   static Json Write(const std::string& value) { return value; }
 };
 
@@ -101,6 +110,7 @@ struct YamlCodec<std::optional<T>> {
     if (node.IsNull()) return std::nullopt;
     return YamlCodec<T>::Read(node, path);
   }
+  static std::string Type() { return YamlCodec<T>::Type() + " or null"; }
   static Json Write(const std::optional<T>& value) {
     return value ? YamlCodec<T>::Write(*value) : Json(nullptr);
   }
@@ -120,6 +130,7 @@ struct YamlCodec<std::vector<T>> {
     }
     return values;
   }
+  static std::string Type() { return "list of " + YamlCodec<T>::Type() + "s"; }
   static Json Write(const std::vector<T>& values) {
     Json list = Json::array();
     for (const auto& value : values) list.push_back(YamlCodec<T>::Write(value));
@@ -135,6 +146,9 @@ struct YamlCodec<std::array<T, N>> {
     for (std::size_t i = 0; i < N; ++i) values[i] = YamlCodec<T>::Read(node[i], path.Item(i));
     return values;
   }
+  static std::string Type() {
+    return "list of " + std::to_string(N) + " " + YamlCodec<T>::Type() + "s";
+  }
   static Json Write(const std::array<T, N>& values) {
     Json list = Json::array();
     for (const auto& value : values) list.push_back(YamlCodec<T>::Write(value));
@@ -142,7 +156,9 @@ struct YamlCodec<std::array<T, N>> {
   }
 };
 
-// The fields of a config struct T: each key reads into and writes from T.
+// The fields of a config struct T: each key reads into and writes from T, and says what it is
+// (KeyDoc). The table is the one list of the section's keys: what the loader accepts, what
+// config.yaml records and what `fullcycle-train --list-keys` prints.
 template <typename T>
 class FieldTable {
  public:
@@ -151,31 +167,64 @@ class FieldTable {
 
   // A member converted by YamlCodec<M>.
   template <typename M>
-  FieldTable& Add(std::string key, M T::*member) {
+  FieldTable& Add(std::string key, M T::*member, KeyDoc doc) {
     return AddCustom(
-        std::move(key),
+        std::move(key), YamlCodec<M>::Type(), std::move(doc),
         [member](const YAML::Node& node, const YamlPath& path, T& out) {
           out.*member = YamlCodec<M>::Read(node, path);
         },
         [member](const T& value) { return YamlCodec<M>::Write(value.*member); });
   }
 
-  // A nested section read by its own table (only the keys given override).
+  // A nested section read by its own table (only the keys given override); its keys are
+  // documented as "<key>.<nested key>".
   template <typename M>
   FieldTable& AddSection(std::string key, M T::*member, FieldTable<M> table) {
-    return AddCustom(
-        std::move(key),
-        [member, table](const YAML::Node& node, const YamlPath& path, T& out) {
-          table.Read(node, path, out.*member);
-        },
-        [member, table](const T& value) { return table.Write(value.*member); });
+    Field field{key,
+                [member, table](const YAML::Node& node, const YamlPath& path, T& out) {
+                  table.Read(node, path, out.*member);
+                },
+                [member, table](const T& value) { return table.Write(value.*member); },
+                [member, table, key](const T& defaults) {
+                  return Prefixed(key, table.Rows(defaults.*member));
+                }};
+    fields_.push_back(std::move(field));
+    return *this;
   }
 
-  // A key with its own conversion (a fixed tag, a value stored elsewhere, ...). An empty
-  // `write` makes a read-only key: accepted and checked, but not written back.
-  FieldTable& AddCustom(std::string key, Reader read, Writer write) {
-    fields_.push_back({std::move(key), std::move(read), std::move(write)});
+  // A nested section that is read and checked but stored nowhere (its keys all read-only).
+  template <typename M>
+  FieldTable& AddCheckedSection(std::string key, FieldTable<M> table) {
+    Field field{key,
+                [table](const YAML::Node& node, const YamlPath& path, T&) {
+                  M scratch{};
+                  table.Read(node, path, scratch);
+                },
+                nullptr, [table, key](const T&) { return Prefixed(key, table.Rows(M{})); }};
+    fields_.push_back(std::move(field));
     return *this;
+  }
+
+  // A key with its own conversion (an enum, a fixed tag, a value stored elsewhere, ...) and the
+  // name of its type. An empty `write` makes a read-only key: accepted and checked, but not
+  // written back; `default_text` then says its default in the key list, if it has one.
+  FieldTable& AddCustom(std::string key, std::string type, KeyDoc doc, Reader read, Writer write,
+                        std::string default_text = "") {
+    auto rows = [key, type, doc, write, default_text](const T& defaults) {
+      const std::string shown = write ? DefaultText(write(defaults)) : default_text;
+      return std::vector<KeyRow>{{key, type, shown, doc.allowed, doc.meaning}};
+    };
+    fields_.push_back({std::move(key), std::move(read), std::move(write), std::move(rows)});
+    return *this;
+  }
+
+  // The documented keys, nested ones included, in table order; defaults from `defaults`.
+  std::vector<KeyRow> Rows(const T& defaults) const {
+    std::vector<KeyRow> rows;
+    for (const auto& field : fields_) {
+      for (KeyRow& row : field.rows(defaults)) rows.push_back(std::move(row));
+    }
+    return rows;
   }
 
   // The valid keys, in table order.
@@ -225,6 +274,7 @@ class FieldTable {
     std::string key;
     Reader read;
     Writer write;
+    std::function<std::vector<KeyRow>(const T&)> rows;
   };
 
   static std::string KeyOf(const YAML::Node& key, const YamlPath& path) {

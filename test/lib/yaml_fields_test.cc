@@ -28,15 +28,15 @@ struct Demo {
 
 FieldTable<Demo> DemoTable() {
   FieldTable<Inner> inner;
-  inner.Add("rate", &Inner::rate);
+  inner.Add("rate", &Inner::rate, {"[1/s] a rate", Above(0)});
   FieldTable<Demo> table;
-  table.Add("count", &Demo::count)
-      .Add("seed", &Demo::seed)
-      .Add("enabled", &Demo::enabled)
-      .Add("name", &Demo::name)
-      .Add("limit", &Demo::limit)
-      .Add("weights", &Demo::weights)
-      .Add("range", &Demo::range)
+  table.Add("count", &Demo::count, {"a count", Range(-10, 10)})
+      .Add("seed", &Demo::seed, {"a seed"})
+      .Add("enabled", &Demo::enabled, {"on or off"})
+      .Add("name", &Demo::name, {"a name"})
+      .Add("limit", &Demo::limit, {"a limit", AtLeast(0).Given("below count")})
+      .Add("weights", &Demo::weights, {"weights", Finite()})
+      .Add("range", &Demo::range, {"a range", Rule("low < high")})
       .AddSection("inner", &Demo::inner, inner);
   return table;
 }
@@ -92,6 +92,29 @@ TEST_CASE("the table's keys are the valid keys, and errors carry the path", "[co
   CHECK(ErrorOf("weights: [1, nan]") == "demo.yaml: demo.weights[1]: expected a number, got nan");
   CHECK(ErrorOf("weights: [1, 0x10]") == "demo.yaml: demo.weights[1]: expected a number, got 0x10");
   CHECK(ErrorOf("range: [1, 2, 3]") == "demo.yaml: demo.range: expected a list of 2 values, got 3");
+}
+
+TEST_CASE("the table documents each key: type, default, allowed values, meaning", "[config]") {
+  Demo defaults;
+  defaults.name = "";
+  const std::vector<KeyRow> rows = DemoTable().Rows(defaults);
+  std::vector<std::string> lines;
+  for (const KeyRow& row : rows) {
+    lines.push_back(row.key + " | " + row.type + " | " + row.default_text + " | " +
+                    AllowedText(row) + " | " + row.meaning);
+  }
+  CHECK(lines == std::vector<std::string>{
+                     "count | integer | 1 | [-10, 10] | a count",
+                     "seed | integer | 7 |  | a seed",
+                     "enabled | boolean | false |  | on or off",
+                     "name | string | \"\" |  | a name",
+                     "limit | integer or null | null | >= 0; below count | a limit",
+                     "weights | list of numbers | [1] | finite | weights",
+                     "range | list of 2 integers | [0, 1] | low < high | a range",
+                     "inner.rate | number | 0.5 | > 0 | [1/s] a rate",
+                 });
+  CHECK(rows[4].allowed.conditional);
+  CHECK_FALSE(rows[0].allowed.conditional);
 }
 
 TEST_CASE("written values read back to the same struct", "[config]") {
