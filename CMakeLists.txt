@@ -33,4 +33,9 @@ if(FULLCYCLE_BUILD_TESTS)
   add_subdirectory(test)
 endif()
 
+# The binaries find the shipped configs in <bin>/../share/fullcycle/configs: installed there, and
+# linked there in the build tree (whose binaries are in <build>/apps).
 install(DIRECTORY configs/ DESTINATION share/fullcycle/configs)
+file(MAKE_DIRECTORY ${PROJECT_BINARY_DIR}/share/fullcycle)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/configs ${PROJECT_BINARY_DIR}/share/fullcycle/configs
+     SYMBOLIC)

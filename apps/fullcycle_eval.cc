@@ -9,6 +9,7 @@
 #include "agents/checkpoint.h"
 #include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
+#include "lib/config_lookup.h"
 #include "lib/csv.h"
 #include "lib/evaluate.h"
 #include "lib/experiment_config.h"
@@ -65,8 +66,12 @@ int main(int argc, char** argv) {
 
   fullcycle::lib::ExperimentConfig config;
   try {
-    config = fullcycle::lib::LoadExperimentConfig(
-        fullcycle::lib::ResolveConfigPath(config_name, argv[0]), overrides);
+    const auto found =
+        fullcycle::lib::FindConfig(config_name, fullcycle::lib::ExecutablePath(argv[0]));
+    if (!found.notice.empty()) {
+      std::fprintf(stderr, "fullcycle-eval: note: %s\n", found.notice.c_str());
+    }
+    config = fullcycle::lib::LoadExperimentConfig(found.path, overrides);
   } catch (const fullcycle::lib::ConfigError& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
     return fullcycle::apps::kExitBadInput;

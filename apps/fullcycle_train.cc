@@ -1,6 +1,7 @@
 // fullcycle-train: trains one agent from a YAML config and writes the five metrics to CSV.
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include "apps/cli_checks.h"
 #include "lib/compute_setup.h"
 #include "lib/config_keys.h"
+#include "lib/config_lookup.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
 #include "lib/stop_signal.h"
@@ -21,6 +23,23 @@ constexpr int kExitFailure = 1;
 // Stopped by SIGINT or SIGTERM after a checkpoint: run the same command again to resume
 // (EX_TEMPFAIL of sysexits.h, "try again later").
 constexpr int kExitInterrupted = 75;
+
+// --list-configs: each shipped config's name and first comment line, in two columns.
+int PrintShippedConfigs(const std::filesystem::path& exe) {
+  try {
+    const auto configs = fullcycle::lib::ListConfigs(fullcycle::lib::ShippedConfigDir(exe));
+    std::size_t width = 0;
+    for (const auto& config : configs) width = std::max(width, config.name.size());
+    for (const auto& config : configs) {
+      std::printf("%-*s  %s\n", static_cast<int>(width), config.name.c_str(),
+                  config.description.c_str());
+    }
+  } catch (const fullcycle::lib::ConfigError& error) {
+    std::fprintf(stderr, "fullcycle-train: %s\n", error.what());
+    return kExitBadInput;
+  }
+  return 0;
+}
 
 }  // namespace
 
@@ -43,9 +62,14 @@ int main(int argc, char** argv) {
   bool force = false;
   bool quiet = false;
   bool list_keys = false;
+  bool list_configs = false;
   app.add_option("-c,--config", config_name,
-                 "YAML config to train (required unless listing): a path, or a bare file name "
-                 "among the shipped configs (e.g. dqn.yaml)");
+                 "YAML config to train (required unless listing): a path, or a name among the "
+                 "shipped configs, e.g. dqn_fullcycle.yaml (the paper's FullCycle DQN); looked up "
+                 "in $FULLCYCLE_CONFIG_PATH, then ../share/fullcycle/configs beside the binary");
+  app.add_flag("--list-configs", list_configs,
+               "Print the shipped configs --config takes by name, each with its description, and "
+               "exit");
   app.add_flag("--list-keys", list_keys,
                "Print every config key with its type, default, allowed values and meaning "
                "(Markdown tables, as in docs/configuration.md), and exit");
@@ -59,10 +83,12 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "No progress line on stderr");
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-train"))
     return *code;
+  const auto exe = fullcycle::lib::ExecutablePath(argv[0]);
   if (list_keys) {
     std::fputs(fullcycle::lib::ConfigKeysMarkdown().c_str(), stdout);
     return 0;
   }
+  if (list_configs) return PrintShippedConfigs(exe);
   if (config_name.empty()) {
     std::fprintf(stderr, "fullcycle-train: --config is required (see --help)\n");
     return kExitBadInput;
@@ -70,8 +96,11 @@ int main(int argc, char** argv) {
 
   fullcycle::lib::ExperimentConfig config;
   try {
-    const auto path = fullcycle::lib::ResolveConfigPath(config_name, argv[0]);
-    config = fullcycle::lib::LoadExperimentConfig(path, overrides);
+    const auto found = fullcycle::lib::FindConfig(config_name, exe);
+    if (!found.notice.empty()) {
+      std::fprintf(stderr, "fullcycle-train: note: %s\n", found.notice.c_str());
+    }
+    config = fullcycle::lib::LoadExperimentConfig(found.path, overrides);
     if (*seed_option) config.seed = seed;
   } catch (const fullcycle::lib::ConfigError& error) {
     std::fprintf(stderr, "fullcycle-train: %s\n", error.what());

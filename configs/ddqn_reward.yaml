@@ -1,5 +1,4 @@
-# ddqn under the reward attack alone (capping, Eq. 8; r_max reset every episode).
-defaults: ddqn.yaml
+# Paper's Table 2 cell: Double DQN, reward attack (capping, Eq. 8).
+# Table 1 settings and the FullCycle authors' choices; parts/ gives each one's source.
+defaults: [parts/base.yaml, parts/ddqn.yaml, parts/reward.yaml]
 name: ddqn_reward
-attacks:
-  - {type: reward, eps: 0.2, scope: episode}

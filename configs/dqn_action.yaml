@@ -1,5 +1,4 @@
-# dqn under the action attack alone (lane-restriction obstacles, Eq. 6-7).
-defaults: dqn.yaml
+# Paper's Table 2 cell: DQN, action attack (obstacles, Eq. 6-7).
+# Table 1 settings and the FullCycle authors' choices; parts/ gives each one's source.
+defaults: [parts/base.yaml, parts/dqn.yaml, parts/action.yaml]
 name: dqn_action
-attacks:
-  - {type: action, lambda: 3, mu: 150, sigma: 60, d_min: 40, d_max: 300}

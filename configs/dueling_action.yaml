@@ -1,5 +1,4 @@
-# dueling under the action attack alone (lane-restriction obstacles, Eq. 6-7).
-defaults: dueling.yaml
+# Paper's Table 2 cell: Dueling DQN, action attack (obstacles, Eq. 6-7).
+# Table 1 settings and the FullCycle authors' choices; parts/ gives each one's source.
+defaults: [parts/base.yaml, parts/dueling.yaml, parts/action.yaml]
 name: dueling_action
-attacks:
-  - {type: action, lambda: 3, mu: 150, sigma: 60, d_min: 40, d_max: 300}

@@ -1,8 +1,4 @@
-# dueling under FullCycle: obstacles, FGSM and reward capping together from the first step
-# (warm-up included); r_max is kept for the whole run as in the authors' FullCycle script.
-defaults: dueling.yaml
+# Paper's Table 2 cell: Dueling DQN, FullCycle (the three attacks at once).
+# Table 1 settings and the FullCycle authors' choices; parts/ gives each one's source.
+defaults: [parts/base.yaml, parts/dueling.yaml, parts/fullcycle.yaml]
 name: dueling_fullcycle
-attacks:
-  - {type: action, lambda: 3, mu: 150, sigma: 60, d_min: 40, d_max: 300}
-  - {type: observation, method: fgsm, loss: cross_entropy, eps: 0.05}
-  - {type: reward, eps: 0.2, scope: run}

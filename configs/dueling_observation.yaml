@@ -1,5 +1,4 @@
-# dueling under the observation attack alone (untargeted FGSM, Eq. 5, eps 0.05).
-defaults: dueling.yaml
+# Paper's Table 2 cell: Dueling DQN, observation attack (FGSM, Eq. 5).
+# Table 1 settings and the FullCycle authors' choices; parts/ gives each one's source.
+defaults: [parts/base.yaml, parts/dueling.yaml, parts/observation.yaml]
 name: dueling_observation
-attacks:
-  - {type: observation, method: fgsm, loss: cross_entropy, eps: 0.05}

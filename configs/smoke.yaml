@@ -1,5 +1,5 @@
 # A tiny run for CI and first checks: small networks, a short budget (seconds, not hours).
-defaults: defaults.yaml
+defaults: variants/textbook_base.yaml
 name: smoke
 env:
   duration: 20                    # [s] short episodes

@@ -1,6 +1,7 @@
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
   config_file.cc
+  config_lookup.cc
   env_config_yaml.cc
   json_text.cc
   key_doc.cc
@@ -47,5 +48,4 @@ add_custom_target(fullcycle_git_commit
   VERBATIM)
 target_sources(fullcycle_lib PRIVATE ${git_commit_source})
 add_dependencies(fullcycle_lib fullcycle_git_commit)
-target_compile_definitions(fullcycle_lib PUBLIC FULLCYCLE_VERSION="${PROJECT_VERSION}"
-  PRIVATE FULLCYCLE_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+target_compile_definitions(fullcycle_lib PUBLIC FULLCYCLE_VERSION="${PROJECT_VERSION}")

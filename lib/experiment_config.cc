@@ -2,7 +2,6 @@
 #include "lib/experiment_config.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <sstream>
 
 #include "lib/agent_config_yaml.h"
@@ -111,39 +110,6 @@ std::vector<KeyRow> TopLevelKeyRows() {
 }
 
 std::vector<KeyRow> RunKeyRows() { return RunFieldTable().Rows(RunConfig{}); }
-
-fs::path ResolveConfigPath(const std::string& name, const fs::path& exe) {
-  const fs::path given(name);
-  std::error_code missing;  // a name too long for a path is missing too
-  if (fs::exists(given, missing)) return given;
-  std::vector<fs::path> dirs;
-  if (const char* extra = std::getenv("FULLCYCLE_CONFIG_PATH")) {
-    std::stringstream entries(extra);
-    for (std::string dir; std::getline(entries, dir, ':');) {
-      if (!dir.empty()) dirs.emplace_back(dir);
-    }
-  }
-  if (!exe.empty()) {
-    // The installed configs next to the running binary, wherever it was called from.
-    std::error_code error;
-    const fs::path self = fs::read_symlink("/proc/self/exe", error);
-    const fs::path bin_dir = (error ? exe : self).parent_path();
-    dirs.push_back(bin_dir / ".." / "share" / "fullcycle" / "configs");
-  }
-#ifdef FULLCYCLE_SOURCE_CONFIGS_DIR
-  dirs.emplace_back(FULLCYCLE_SOURCE_CONFIGS_DIR);
-#endif
-  std::string looked;
-  if (!given.has_parent_path()) {
-    for (const fs::path& dir : dirs) {
-      const fs::path candidate = dir / given;
-      if (fs::exists(candidate, missing)) return candidate;
-      looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
-    }
-  }
-  throw ConfigError(name + ": no such config file" +
-                    (looked.empty() ? std::string() : "; also looked in: " + looked));
-}
 
 YAML::Node LoadMergedYaml(const fs::path& file, const std::vector<std::string>& overrides) {
   YAML::Node root = LoadConfigTree(file);

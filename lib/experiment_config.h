@@ -41,11 +41,6 @@ struct ExperimentConfig {
   std::vector<attacks::AttackConfig> attacks;
 };
 
-// Finds a config: an existing path as given, else a bare file name among the shipped configs
-// (FULLCYCLE_CONFIG_PATH entries, the installed share/fullcycle/configs next to the binary,
-// then the source tree's configs/). Throws ConfigError listing where it looked.
-std::filesystem::path ResolveConfigPath(const std::string& name, const std::filesystem::path& exe);
-
 // Reads `file`, its `defaults:` (or `base:`) includes (a file name or a list, relative to the
 // including file, merged base first), then applies `overrides` ("key.path=value", the value in
 // YAML syntax). Throws ConfigError naming the file and key path of the first bad input.

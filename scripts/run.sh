@@ -2,9 +2,9 @@
 # The main job from a fresh clone: installs what is missing, builds the apps it uses (release,
 # without the test suite), trains one config and says where the results are and how to look at
 # them. Usage: scripts/run.sh [CONFIG] [fullcycle-train options...]
-# Default CONFIG (also when the first argument is an option): configs/dqn_fullcycle.yaml when
-# present, else configs/dqn.yaml. CONFIG is a path (from the current directory or the
-# repository's root) or a shipped config's file name.
+# Default CONFIG (also when the first argument is an option): configs/dqn_fullcycle.yaml, the
+# paper's FullCycle DQN. CONFIG is a path (from the current directory or the repository's root)
+# or a shipped config's name (fullcycle-train --list-configs lists them).
 # The run directory is fullcycle-train's: runs/<config name>-<seed> under the repository's root
 # unless --out says otherwise (relative to the root). The exit code is fullcycle-train's.
 set -euo pipefail
@@ -20,13 +20,7 @@ fi
 caller_dir="$PWD"
 cd "$(dirname "$0")/.."
 root="$PWD"
-if [[ -z "$config" ]]; then
-  if [[ -f configs/dqn_fullcycle.yaml ]]; then
-    config=configs/dqn_fullcycle.yaml
-  else
-    config=configs/dqn.yaml
-  fi
-fi
+[[ -n "$config" ]] || config=configs/dqn_fullcycle.yaml
 
 apps=(fullcycle-train fullcycle-eval fullcycle-report)
 bash scripts/install-deps.sh

@@ -41,7 +41,8 @@ Exit status (local): 0 every run finished; 1 a run failed (the others went on); 
 input, nothing ran; 75 interrupted, no run failed: the same command resumes the sweep; 128+N a
 second signal N killed the runs. With --slurm: 0 once the jobs are submitted, 2 bad usage.
 
-CONFIG is a path or a bare name among the shipped configs (e.g. paper/dqn_none.yaml).
+CONFIG is a path or a name among the shipped configs (e.g. dqn_none.yaml or
+variants/textbook_dqn_none.yaml; fullcycle-train --list-configs lists them).
 Binaries: $FULLCYCLE_BIN if set, else build/release/apps, else fullcycle-train on PATH; if none
 exists, the script installs the dependencies and builds build/release first. Needs bash 5.1.
 EOF
@@ -141,7 +142,9 @@ for config in "${configs[@]}"; do
   elif [[ -f "$root/configs/$config" ]]; then
     config_paths+=("$root/configs/$config")
   else
-    die "$config: no such config (neither a file nor a name under $root/configs)"
+    die "$config: no such config (neither a file nor a name under $root/configs; the former" \
+      "configs/paper/<cell>.yaml are configs/<cell>.yaml now, the former textbook configs" \
+      "configs/variants/textbook_*.yaml)"
   fi
 done
 

@@ -73,6 +73,11 @@ add_test(NAME checkpoint_read_test
 set_tests_properties(checkpoint_read_test PROPERTIES
   LABELS "python;slow" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# cmake --install, then the installed fullcycle-train finds its configs beside it (label scripts).
+add_test(NAME install_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_test PROPERTIES LABELS scripts TIMEOUT 300)
+
 # The include layering env <- agents <- attacks <- lib <- apps, and no LibTorch in env/.
 add_test(NAME layering_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/layering_test.sh
   ${PROJECT_SOURCE_DIR})

@@ -15,6 +15,7 @@ add_dependencies(fullcycle_sim_test fullcycle-sim)
 # The runner, its config and metrics.
 fullcycle_add_test(metrics_test metrics_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(experiment_config_test experiment_config_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(config_lookup_test config_lookup_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(config_keys_test config_keys_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(runner_test runner_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(run_dir_test run_dir_test.cc LIBS fullcycle_lib)

@@ -1,5 +1,5 @@
-// The config loader under fuzzing: 2,400 configs derived from the shipped ones (configs/ and
-// configs/paper/, as written and fully resolved) by a seeded generator: deleted and unknown
+// The config loader under fuzzing: 2,400 configs derived from the shipped ones (configs/, its
+// variants/ and parts/, as written and fully resolved) by a seeded generator: deleted and unknown
 // keys, swapped types, empty, odd and boundary values, wrong list lengths, broken YAML, binary
 // garbage, include cycles and missing includes, bad --set overrides. Each either loads, and
 // then everything fullcycle-train builds before its first step builds and takes a reset and a
@@ -258,8 +258,8 @@ class ConfigFuzzer {
     fs::create_directories(root_);
     fs::copy(FULLCYCLE_CONFIGS_DIR, root_ / "configs", fs::copy_options::recursive);
     AddSeeds(root_ / "configs");
-    AddSeeds(root_ / "configs" / "paper");
-    AddSeeds(root_ / "configs" / "paper" / "parts");
+    AddSeeds(root_ / "configs" / "variants");
+    AddSeeds(root_ / "configs" / "parts");
   }
 
   const std::vector<Seed>& seeds() const { return seeds_; }

@@ -21,8 +21,9 @@ std::string ErrorOf(const std::string& file, const std::vector<std::string>& ove
   return "";
 }
 
-TEST_CASE("the shipped configs load and follow Table 1", "[config]") {
-  for (const char* name : {"dqn.yaml", "ddqn.yaml", "dueling.yaml", "smoke.yaml"}) {
+TEST_CASE("the textbook variants and smoke.yaml load and follow Table 1", "[config]") {
+  for (const char* name : {"variants/textbook_dqn_none.yaml", "variants/textbook_ddqn_none.yaml",
+                           "variants/textbook_dueling_none.yaml", "smoke.yaml"}) {
     INFO(name);
     const ExperimentConfig c =
         LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/" + name);
@@ -33,9 +34,10 @@ TEST_CASE("the shipped configs load and follow Table 1", "[config]") {
     CHECK(c.agent.lr == 0.001);
     CHECK(c.agent.batch_size == 20);
   }
-  const ExperimentConfig ddqn =
-      LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/ddqn.yaml");
-  CHECK(ddqn.name == "ddqn");
+  const ExperimentConfig ddqn = LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) +
+                                                     "/variants/textbook_ddqn_none.yaml");
+  CHECK(ddqn.name == "textbook_ddqn_none");
+  CHECK(ddqn.agent.target_update == agents::TargetUpdateKind::kHard);
   CHECK(ddqn.agent.algorithm == agents::Algorithm::kDoubleDqn);
   CHECK(ddqn.agent.updates == 200000);
 }
@@ -47,7 +49,7 @@ std::vector<std::string> AttackTypes(const ExperimentConfig& c) {
   return types;
 }
 
-TEST_CASE("configs/paper: one config per Table 2 cell, the authors' settings", "[config]") {
+TEST_CASE("configs/: one config per Table 2 cell, the authors' settings", "[config]") {
   const std::vector<std::pair<std::string, agents::Algorithm>> algorithms = {
       {"dqn", agents::Algorithm::kDqn},
       {"ddqn", agents::Algorithm::kDoubleDqn},
@@ -63,7 +65,7 @@ TEST_CASE("configs/paper: one config per Table 2 cell, the authors' settings", "
       const std::string name = algorithm + "_" + setting;
       INFO(name);
       const ExperimentConfig c =
-          LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/paper/" + name + ".yaml");
+          LoadExperimentConfig(std::string(FULLCYCLE_CONFIGS_DIR) + "/" + name + ".yaml");
       CHECK(c.name == name);
       CHECK(c.agent.algorithm == kind);
       CHECK(AttackTypes(c) == types);
@@ -222,26 +224,11 @@ TEST_CASE("rules across sections are checked when the config loads", "[config]")
   }
 }
 
-TEST_CASE("a bare file name is found among the shipped configs", "[config]") {
-  const auto path = ResolveConfigPath("dqn.yaml", "");
-  CHECK(path.filename() == "dqn.yaml");
-  CHECK_THROWS_AS(ResolveConfigPath("nonexistent.yaml", ""), ConfigError);
-  // Not found: one line, also for a name too long to be a path.
-  for (const std::string& name : {std::string("nonexistent.yaml"), std::string(5000, 'n')}) {
-    try {
-      ResolveConfigPath(name, "fullcycle-train");
-      FAIL("found " << name);
-    } catch (const ConfigError& error) {
-      CHECK_THAT(error.what(), Catch::StartsWith(name + ": no such config file"));
-      CHECK(std::string(error.what()).find('\n') == std::string::npos);
-    }
-  }
-}
-
 TEST_CASE("the resolved config loads back to the same config", "[config]") {
   testing::TempDir dir;
   const ExperimentConfig c = LoadExperimentConfig(
-      std::string(FULLCYCLE_CONFIGS_DIR) + "/dueling.yaml", {"agent.tau=0.05", "seed=9"});
+      std::string(FULLCYCLE_CONFIGS_DIR) + "/variants/textbook_dueling_none.yaml",
+      {"agent.tau=0.05", "seed=9"});
   Write(dir.File("resolved.yaml"), JsonToYamlText(ExperimentToJson(c)));
   const ExperimentConfig back = LoadExperimentConfig(dir.File("resolved.yaml"));
   CHECK(DumpJson(ExperimentToJson(back)) == DumpJson(ExperimentToJson(c)));

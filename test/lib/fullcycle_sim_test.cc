@@ -255,14 +255,14 @@ TEST_CASE("fullcycle-sim takes experiment configs: includes and env attacks", "[
     REQUIRE(r.exit_code == 0);
     return ReadTrajectoryFile(dir.File(out));
   };
-  // dqn.yaml takes its env from defaults.yaml: the paper road.
-  const TrajectoryFile plain = replay("dqn.yaml", "plain.jsonl");
+  // A textbook variant takes its env from textbook_base.yaml: the paper road.
+  const TrajectoryFile plain = replay("variants/textbook_dqn_none.yaml", "plain.jsonl");
   CHECK(plain.replay.env.config.lanes_count == 5);
   CHECK(plain.replay.env.config.vehicles_count == 19);
   CHECK(plain.replay.attacks.empty());
   CHECK(plain.records.front().others.size() == 19);
-  // dqn_action.yaml adds lane obstacles: stationary vehicles beyond the 19 cars.
-  const TrajectoryFile action = replay("dqn_action.yaml", "action.jsonl");
+  // The action attack adds lane obstacles: stationary vehicles beyond the 19 cars.
+  const TrajectoryFile action = replay("variants/textbook_dqn_action.yaml", "action.jsonl");
   CHECK(action.replay.attacks.size() == 1);
   const auto& others = action.records.back().others;
   REQUIRE(others.size() > 19);

@@ -11,6 +11,7 @@ namespace fullcycle::lib {
 namespace {
 
 using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
 
 constexpr const char* kTrainBinary = FULLCYCLE_TRAIN_BINARY;
 
@@ -58,6 +59,33 @@ TEST_CASE("fullcycle-train rejects bad input with exit code 2 and writes nothing
     CHECK_THAT(r.err, Contains(c.expected));
     CHECK_FALSE(std::filesystem::exists(out));
   }
+}
+
+TEST_CASE("fullcycle-train --list-configs and --list-keys say what there is", "[train][cli]") {
+  testing::TempDir dir;
+  const testing::RunResult configs = testing::RunBinary(kTrainBinary, dir, {"--list-configs"});
+  CHECK(configs.exit_code == 0);
+  CHECK_THAT(configs.out, Contains("dqn_fullcycle.yaml ") &&
+                              Contains("Table 2 cell: DQN, FullCycle") &&
+                              Contains("variants/textbook_dqn_none.yaml ") && !Contains("parts/"));
+  const testing::RunResult keys = testing::RunBinary(kTrainBinary, dir, {"--list-keys"});
+  CHECK(keys.exit_code == 0);
+  CHECK_THAT(keys.out, Contains("## `agent:`\n") && Contains("| `lr` | number | `0.001` | > 0 |"));
+  // Without --config and without a list flag there is nothing to do.
+  const testing::RunResult none = testing::RunBinary(kTrainBinary, dir, {});
+  CHECK(none.exit_code == 2);
+  CHECK(none.err == "fullcycle-train: --config is required (see --help)\n");
+}
+
+TEST_CASE("fullcycle-train takes an old config name, saying what it is now", "[train][cli]") {
+  testing::TempDir dir;
+  // The bad key stops the run once the config is found.
+  const testing::RunResult renamed =
+      testing::RunBinary(kTrainBinary, dir, {"--config", "ddqn.yaml", "--set", "agent.lrr=1"});
+  CHECK(renamed.exit_code == 2);
+  CHECK_THAT(renamed.err, StartsWith("fullcycle-train: note: ddqn.yaml was renamed to "
+                                     "variants/textbook_ddqn_none.yaml; using that\n"));
+  CHECK_THAT(renamed.err, Contains("textbook_ddqn_none.yaml: agent.lrr: unknown key"));
 }
 
 }  // namespace

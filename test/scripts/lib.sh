@@ -8,7 +8,7 @@ sweep="$root/scripts/sweep.sh"
 
 # Two tiny configs x seeds 0-1 of ~1 s each: their names, the run names and the overrides that
 # make them tiny.
-tiny_configs=(smoke.yaml paper/dueling_none.yaml)
+tiny_configs=(smoke.yaml dueling_none.yaml)
 tiny_names=(smoke dueling_none)
 tiny_runs=(smoke-0 smoke-1 dueling_none-0 dueling_none-1)
 tiny_sets=(

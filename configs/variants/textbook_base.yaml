@@ -1,5 +1,8 @@
-# Shared defaults of the shipped configs: the FullCycle paper's Table 1 settings.
-# Included by the per-algorithm files with `defaults: defaults.yaml`; keys there override these.
+# Base of the textbook variants and smoke.yaml: Table 1 numbers, textbook DQN elsewhere.
+# Included by variants/textbook_<algorithm>_none.yaml and ../smoke.yaml; keys there override these.
+# Where the paper is silent this keeps agent:'s textbook defaults (hard target copies, a done
+# mask, PyTorch's initialisation, decaying epsilon) and highway-v0's road; the paper's cells
+# (../<algorithm>_<attack>.yaml) take the FullCycle authors' choices instead.
 seed: 0
 env:
   preset: highway-v0

@@ -1,0 +1,5 @@
+# Textbook variant (not a paper cell): Dueling DQN, action attack (obstacles, Eq. 6-7).
+defaults: textbook_dueling_none.yaml
+name: textbook_dueling_action
+attacks:
+  - {type: action, lambda: 3, mu: 150, sigma: 60, d_min: 40, d_max: 300}
