@@ -73,6 +73,11 @@ add_test(NAME checkpoint_read_test
 set_tests_properties(checkpoint_read_test PROPERTIES
   LABELS "python;slow" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# docs/configuration.md is what fullcycle-train --list-configs and --list-keys print (between its
+# markers); on failure, scripts/gen-config-doc.sh regenerates it.
+add_test(NAME config_doc_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-config-doc.sh --check
+    $<TARGET_FILE_DIR:fullcycle-train>)
 # cmake --install, then the installed fullcycle-train finds its configs beside it (label scripts).
 add_test(NAME install_test
   COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/install_test.sh ${PROJECT_BINARY_DIR})
