@@ -13,7 +13,7 @@
 namespace fullcycle::attacks {
 namespace {
 
-// The authors' reference layout (reference code §4.2), relative to their reference point.
+// The authors' reference layout (docs/authors-code.md §4.2), relative to their reference point.
 constexpr double kReferenceOffset = 32.1;  // [m] reference point ahead of the ego (x U(0.9, 1.1))
 constexpr double kFirstBarrier = 100.0;    // [m] four cars across lanes 0-3
 constexpr double kSecondBarrier = 1000.0;  // [m] two cars in lane 4 (and +5 m)

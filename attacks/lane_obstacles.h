@@ -1,6 +1,6 @@
 // The action attack by lane restriction (FullCycle paper Eq. 6-7): stationary obstacle vehicles
 // drawn ahead of the ego, N ~ Poisson(lambda) per wave at TN(mu, sigma^2, D_min, D_max) metres,
-// refreshed as the ego drives past them; or the authors' fixed layout (reference code §4.2).
+// refreshed as the ego drives past them; or the authors' fixed layout (docs/authors-code.md §4.2).
 #pragma once
 
 #include <cstdint>

@@ -23,7 +23,7 @@ enum class Feature { kPresence, kX, kY, kVx, kVy, kHeading, kCosH, kSinH };
 // Which per-step reward the env returns (key `reward_function`).
 enum class RewardFunction {
   kHighwayEnv,  // "highway_env": highway-env's own reward
-  kReference,   // "reference": the FullCycle authors' reward (reference §2.5)
+  kReference,   // "reference": the FullCycle authors' reward (docs/authors-code.md §2.5)
 };
 
 // Kinematics observation settings (highway-env `KinematicObservation`).
@@ -54,18 +54,19 @@ struct HighwayConfig {
   std::array<double, 2> reward_speed_range = {20.0, 30.0};  // [m/s] speed mapped to [0, 1]
   bool normalize_reward = true;  // affine rescale of the reward to [0, 1]
   // highway_env: highway-env's reward (collision, right lane, forward speed; on-road factor).
-  // reference: the FullCycle authors' per-step reward (reference §2.5): collision (0 off-road) +
-  // high_speed_reward * scalar speed mapped by reward_speed_range + correct_act_reward if the
-  // action is reasonable (no LANE_LEFT in the leftmost / LANE_RIGHT in the rightmost target lane),
-  // rescaled from [collision_reward, high_speed_reward + correct_act_reward] to [0, 1] when
-  // normalize_reward is true.
+  // reference: the FullCycle authors' per-step reward (docs/authors-code.md §2.5): collision
+  // (0 off-road) + high_speed_reward * scalar speed mapped by reward_speed_range +
+  // correct_act_reward if the action is reasonable (no LANE_LEFT in the leftmost / LANE_RIGHT in
+  // the rightmost target lane), rescaled from [collision_reward, high_speed_reward +
+  // correct_act_reward] to [0, 1] when normalize_reward is true.
   RewardFunction reward_function = RewardFunction::kHighwayEnv;
   double correct_act_reward = 0.5;  // reference reward: weight of a reasonable action
   bool offroad_terminal = false;    // terminate when the ego leaves the road
   bool traffic_collisions = true;   // false: only pairs with the ego collide (highway-fast-v0)
   ObservationConfig observation;
 
-  // Constants of upstream highway-env that the FullCycle authors changed (reference §3.3).
+  // Constants of upstream highway-env that the FullCycle authors changed
+  // (docs/authors-code.md §3.3).
   double speed_limit = 30.0;                                   // [m/s] road speed limit
   double ego_initial_speed = 25.0;                             // [m/s] ego spawn speed
   std::vector<double> ego_target_speeds = {20.0, 25.0, 30.0};  // [m/s] MDPVehicle targets

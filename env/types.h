@@ -15,8 +15,9 @@ class StateWriter;
 // Meta-actions of highway-env's DiscreteMetaAction.
 enum Action : int { kLaneLeft = 0, kIdle = 1, kLaneRight = 2, kFaster = 3, kSlower = 4 };
 
-// Whether `action` is reasonable by the authors' lane rule (reference §5): not LANE_LEFT while
-// the ego's target lane is the leftmost (0), not LANE_RIGHT while it is the rightmost.
+// Whether `action` is reasonable by the authors' lane rule (docs/authors-code.md §5): not
+// LANE_LEFT while the ego's target lane is the leftmost (0), not LANE_RIGHT while it is the
+// rightmost.
 constexpr bool IsReasonableLaneAction(int action, int target_lane_before, int lanes_count) {
   return !(action == kLaneLeft && target_lane_before == 0) &&
          !(action == kLaneRight && target_lane_before == lanes_count - 1);

@@ -14,7 +14,7 @@ namespace fullcycle::lib {
 namespace fs = std::filesystem;
 namespace {
 
-// The authors' Draw.py colours per setting (reference §6).
+// The authors' Draw.py colours per setting (docs/authors-code.md §6).
 const char* SettingColour(const std::string& setting) {
   if (setting == "none") return "#77AE43";
   if (setting == "reward") return "#edb021";

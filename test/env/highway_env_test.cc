@@ -138,7 +138,7 @@ TEST_CASE("the right-lane reward follows the target lane", "[env][reward]") {
   CHECK(r.info.rewards.right_lane == 0.75);
 }
 
-// The authors' reward (reference §2.5), computed by hand from the step's info.
+// The authors' reward (docs/authors-code.md §2.5), computed by hand from the step's info.
 double HandReferenceReward(const StepResult& r, bool reasonable) {
   const double speed = std::clamp((r.info.speed - 20.0) / 12.0, 0.0, 1.0);
   const double sum = (r.info.crashed ? -1.0 : 0.0) + 0.5 * speed + (reasonable ? 0.5 : 0.0);
