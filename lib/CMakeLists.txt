@@ -36,7 +36,9 @@ fullcycle_set_warnings(fullcycle_view)
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
   config_file.cc
+  config_lookup.cc
   env_config_yaml.cc
+  key_doc.cc
   replay.cc
   report_data.cc
   report_write.cc
@@ -54,6 +56,7 @@ target_sources(fullcycle_lib PRIVATE
   attack_config_yaml.cc
   compute_setup.cc
   config_checks.cc
+  config_keys.cc
   csv.cc
   episode_recorder.cc
   evaluate.cc
@@ -78,5 +81,4 @@ add_custom_target(fullcycle_git_commit
   VERBATIM)
 target_sources(fullcycle_lib PRIVATE ${git_commit_source})
 add_dependencies(fullcycle_lib fullcycle_git_commit)
-target_compile_definitions(fullcycle_lib PUBLIC FULLCYCLE_VERSION="${PROJECT_VERSION}"
-  PRIVATE FULLCYCLE_SOURCE_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+target_compile_definitions(fullcycle_lib PUBLIC FULLCYCLE_VERSION="${PROJECT_VERSION}")

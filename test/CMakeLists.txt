@@ -90,6 +90,16 @@ add_test(NAME kernel_paths_test
     $<TARGET_FILE_DIR:fullcycle-train>)
 set_tests_properties(kernel_paths_test PROPERTIES LABELS scripts TIMEOUT 600)
 
+# docs/configuration.md is what fullcycle-train --list-configs and --list-keys print (between its
+# markers); on failure, scripts/gen-config-doc.sh regenerates it.
+add_test(NAME config_doc_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/gen-config-doc.sh --check
+    $<TARGET_FILE_DIR:fullcycle-train>)
+# cmake --install, then the installed fullcycle-train finds its configs beside it (label scripts).
+add_test(NAME install_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/install_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_test PROPERTIES LABELS scripts TIMEOUT 300)
+
 # The include layering env <- agents <- attacks <- lib <- apps, and no LibTorch in env/.
 add_test(NAME layering_test COMMAND bash ${PROJECT_SOURCE_DIR}/test/scripts/layering_test.sh
   ${PROJECT_SOURCE_DIR})

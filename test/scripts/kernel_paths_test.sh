@@ -9,7 +9,7 @@ init_test "$@"
 
 paths=(avx2 portable)
 grep -qw avx512f /proc/cpuinfo && paths=(avx512 "${paths[@]}")
-configs=(smoke.yaml "$root/configs/paper/dqn_fullcycle.yaml")
+configs=(smoke.yaml dqn_fullcycle.yaml)
 runs=(smoke-0 dqn_fullcycle-0)
 
 for path in "${paths[@]}"; do
