@@ -28,20 +28,18 @@ constexpr const char* kPartsDir = "parts";
 struct OldName {
   std::string old_name;  // relative to the configs directory
   std::string new_name;
-  bool reused;  // the old name now names another config (new_name: the one it named before)
 };
 
 // Before, configs/ held textbook-DQN configs (dqn.yaml, dqn_action.yaml, ... on defaults.yaml)
 // and configs/paper/ the paper's cells.
 std::vector<OldName> OldNames() {
   std::vector<OldName> names = {
-      {"defaults.yaml", std::string(kVariantPrefix) + "base.yaml", false}};
+      {"defaults.yaml", std::string(kVariantPrefix) + "base.yaml"}};
   for (const std::string algorithm : kAlgorithms) {
-    names.push_back({algorithm + ".yaml", kVariantPrefix + algorithm + "_none.yaml", false});
+    names.push_back({algorithm + ".yaml", kVariantPrefix + algorithm + "_none.yaml"});
     for (const std::string setting : kSettings) {
       const std::string cell = algorithm + "_" + setting + ".yaml";
-      names.push_back({"paper/" + cell, cell, false});
-      if (setting != "none") names.push_back({cell, kVariantPrefix + cell, true});
+      names.push_back({"paper/" + cell, cell});
     }
   }
   return names;
@@ -53,9 +51,9 @@ bool EndsInPath(const std::string& name, const std::string& tail) {
                           name[name.size() - tail.size() - 1] == '/');
 }
 
-std::optional<OldName> OldNameOf(const std::string& name, bool reused) {
+std::optional<OldName> OldNameOf(const std::string& name) {
   for (const OldName& old : OldNames()) {
-    if (old.reused == reused && EndsInPath(name, old.old_name)) return old;
+    if (EndsInPath(name, old.old_name)) return old;
   }
   return std::nullopt;
 }
@@ -86,13 +84,6 @@ std::optional<fs::path> Locate(const std::string& name, const fs::path& exe, std
   return std::nullopt;
 }
 
-// Whether `found`, what `name` found, is in a configs directory: a bare name (found in one of
-// the search directories) or a path into a directory called configs.
-bool IsShippedName(const std::string& name, const fs::path& found) {
-  if (!fs::path(name).has_parent_path()) return true;  // a bare name is found in a configs dir
-  return found.parent_path().filename() == "configs";
-}
-
 }  // namespace
 
 fs::path ExecutablePath(const char* argv0) {
@@ -107,17 +98,9 @@ fs::path ShippedConfigDir(const fs::path& exe) {
 
 FoundConfig FindConfig(const std::string& name, const fs::path& exe) {
   std::string looked;
-  if (const auto found = Locate(name, exe, looked)) {
-    FoundConfig result{*found, ""};
-    const auto old = OldNameOf(name, true);
-    if (old && IsShippedName(name, *found)) {
-      result.notice = old->old_name + " is the paper's Table 2 cell now; the textbook-DQN config " +
-                      "it named before is " + old->new_name;
-    }
-    return result;
-  }
+  if (const auto found = Locate(name, exe, looked)) return {*found, ""};
   std::string renamed;
-  if (const auto old = OldNameOf(name, false)) {
+  if (const auto old = OldNameOf(name)) {
     const std::string new_name = name.substr(0, name.size() - old->old_name.size()) + old->new_name;
     std::string also_looked;
     if (const auto found = Locate(new_name, exe, also_looked)) {

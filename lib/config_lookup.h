@@ -12,8 +12,8 @@ namespace fullcycle::lib {
 // A config found by FindConfig.
 struct FoundConfig {
   std::filesystem::path path;
-  // One line for the user when `name` is an old name: which config it was renamed to, or that
-  // it names another config than it used to; "" otherwise.
+  // One line for the user when `name` is an old name: which config it was renamed to; ""
+  // otherwise.
   std::string notice;
 };
 

@@ -14,6 +14,7 @@
 #include "apps/bench/timing.h"
 #include "apps/cli_checks.h"
 #include "env/highway_env.h"
+#include "lib/config_lookup.h"
 #include "lib/experiment_config.h"
 #include "lib/runner.h"
 
@@ -63,8 +64,9 @@ void RunAll(const LoopOptions& options) {
   std::printf("%-28s %14s %14s %8s %22s\n", "config", "iteration ms", "update ms", "ratio",
               "200,000 updates (min)");
   for (const std::string& name : options.configs) {
-    const lib::ExperimentConfig config =
-        lib::LoadExperimentConfig(lib::ResolveConfigPath(name, "/proc/self/exe"));
+    const lib::FoundConfig found = lib::FindConfig(name, lib::ExecutablePath(nullptr));
+    if (!found.notice.empty()) std::fprintf(stderr, "%s\n", found.notice.c_str());
+    const lib::ExperimentConfig config = lib::LoadExperimentConfig(found.path);
     const double short_s = RunSeconds(config, kBaseUpdates, scratch / "short");
     const double long_s = RunSeconds(config, kBaseUpdates + options.updates, scratch / "long");
     const double iteration_ms = (long_s - short_s) * 1e3 / static_cast<double>(options.updates);

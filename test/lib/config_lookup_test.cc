@@ -122,16 +122,9 @@ TEST_CASE("the paper's cells by their names; the old names of renamed configs st
       const FoundConfig moved = FindConfig("paper/" + cell, installed.exe());
       CHECK(moved.path == configs / cell);
       CHECK(moved.notice == "paper/" + cell + " was renamed to " + cell + "; using that");
-      if (setting == "none") {
-        CHECK(found.notice.empty());
-        continue;
-      }
-      // The other cells' names named textbook-DQN configs before: a notice names where to.
+      CHECK(found.notice.empty());
+      // The textbook-DQN config that the cell's name meant before is a variant now.
       const std::string before = "variants/textbook_" + cell;
-      CHECK(found.notice == cell +
-                                " is the paper's Table 2 cell now; the textbook-DQN config it "
-                                "named before is " +
-                                before);
       CHECK(fs::exists(configs / before));
       CHECK(FindConfig(before, installed.exe()).notice.empty());
     }
