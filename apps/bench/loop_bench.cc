@@ -32,8 +32,9 @@ struct LoopOptions {
   std::int64_t updates = 3000;
 };
 
-// Wall seconds of a quiet run of `updates` updates into `dir` (no checkpoints).
-double RunSeconds(lib::ExperimentConfig config, std::int64_t updates, const fs::path& dir) {
+// Wall-clock and thread-CPU milliseconds of a quiet run of `updates` updates into `dir` (no
+// checkpoints).
+Timing RunMs(lib::ExperimentConfig config, std::int64_t updates, const fs::path& dir) {
   config.agent.updates = updates;
   config.run.checkpoint_every = 0;
   config.run.checkpoint_minutes = 0.0;
@@ -41,38 +42,42 @@ double RunSeconds(lib::ExperimentConfig config, std::int64_t updates, const fs::
   options.out_dir = dir;
   options.force = true;
   options.quiet = true;
-  return lib::RunTraining(config, options).wall_seconds;
+  return MsPerCall(1, [&] { lib::RunTraining(config, options); });
 }
 
 // Milliseconds of the config's update alone, on a buffer of random transitions.
-double UpdateMs(const lib::ExperimentConfig& config) {
+Timing UpdateMs(const lib::ExperimentConfig& config) {
   const env::EnvSpec spec = env::HighwayEnv(config.env.config).Spec();
   agents::Learner learner(config.agent, spec.ObsSize(), spec.num_actions, config.seed);
   env::NumpyRng rng(config.seed);
   FillReplayRandomly(learner, rng);
   learner.Update();
-  return MsPerCall(kUpdateCalls, [&] { learner.Update(); }).wall_ms;
+  return MsPerCall(kUpdateCalls, [&] { learner.Update(); });
 }
 
 void RunAll(const LoopOptions& options) {
   const fs::path scratch = fs::temp_directory_path() /
                            ("fullcycle-bench-loop-" + std::to_string(getpid()));
   std::printf("CPU: %s\n", CpuDescription().c_str());
-  std::printf("loop bench: runs of %lld and %lld updates per config, one thread, wall clock\n",
-              static_cast<long long>(kBaseUpdates),
-              static_cast<long long>(kBaseUpdates + options.updates));
-  std::printf("%-28s %14s %14s %8s %22s\n", "config", "iteration ms", "update ms", "ratio",
+  std::printf(
+      "loop bench: runs of %lld and %lld updates per config, one thread; ms, thread CPU time "
+      "(wall clock in brackets)\n",
+      static_cast<long long>(kBaseUpdates), static_cast<long long>(kBaseUpdates + options.updates));
+  std::printf("%-24s %22s %22s %8s %22s\n", "config", "iteration ms", "update ms", "ratio",
               "200,000 updates (min)");
+  const auto extra = static_cast<double>(options.updates);
   for (const std::string& name : options.configs) {
     const lib::FoundConfig found = lib::FindConfig(name, lib::ExecutablePath(nullptr));
     if (!found.notice.empty()) std::fprintf(stderr, "%s\n", found.notice.c_str());
     const lib::ExperimentConfig config = lib::LoadExperimentConfig(found.path);
-    const double short_s = RunSeconds(config, kBaseUpdates, scratch / "short");
-    const double long_s = RunSeconds(config, kBaseUpdates + options.updates, scratch / "long");
-    const double iteration_ms = (long_s - short_s) * 1e3 / static_cast<double>(options.updates);
-    const double update_ms = UpdateMs(config);
-    std::printf("%-28s %14.3f %14.3f %7.2fx %22.1f\n", name.c_str(), iteration_ms, update_ms,
-                iteration_ms / update_ms, iteration_ms * kPaperUpdates / 60e3);
+    const Timing short_run = RunMs(config, kBaseUpdates, scratch / "short");
+    const Timing long_run = RunMs(config, kBaseUpdates + options.updates, scratch / "long");
+    const Timing iteration{(long_run.wall_ms - short_run.wall_ms) / extra,
+                           (long_run.cpu_ms - short_run.cpu_ms) / extra};
+    const Timing update = UpdateMs(config);
+    std::printf("%-24s %9.3f [%10.3f] %9.3f [%10.3f] %7.2fx %22.1f\n", name.c_str(),
+                iteration.cpu_ms, iteration.wall_ms, update.cpu_ms, update.wall_ms,
+                iteration.cpu_ms / update.cpu_ms, iteration.cpu_ms * kPaperUpdates / 60e3);
     std::fflush(stdout);
   }
   fs::remove_all(scratch);
