@@ -22,7 +22,7 @@ cd "$(dirname "$0")/.."
 root="$PWD"
 [[ -n "$config" ]] || config=configs/dqn_fullcycle.yaml
 
-apps=(fullcycle-train fullcycle-eval fullcycle-report)
+apps=(fullcycle-train fullcycle-eval fullcycle-report fullcycle-view)
 bash scripts/install-deps.sh
 cmake --preset release -DFULLCYCLE_BUILD_TESTS=OFF >/dev/null
 cmake --build --preset release -j "$(nproc)" --target "${apps[@]}"
@@ -58,4 +58,8 @@ Look at them:
       (table.md, table.csv, runs.csv, curves/*.png: the learning curves)
   $(shown "$bin/fullcycle-eval") --checkpoint $run_dir/model.pt --config $run_dir/config.yaml
       (the trained agent's greedy policy on 100 fresh episodes, without learning)
+  $(shown "$bin/fullcycle-eval") --checkpoint $run_dir/model.pt --config $run_dir/config.yaml \
+      --episodes 3 --record $run_dir-episodes
+  $(shown "$bin/fullcycle-view") $run_dir-episodes --out $run_dir-episodes.html
+      (three of its episodes, to watch in a browser: the road, the attacks, its decisions)
 EOF

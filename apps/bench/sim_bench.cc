@@ -1,5 +1,5 @@
 // `fullcycle-bench sim`: single-thread policy steps per second, random actions with resets, on
-// the paper's road and on highway-v0 defaults (issue 2 section 5).
+// the paper's road and on highway-v0 defaults.
 #include "apps/bench/sim_bench.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The simulator benchmark's cases (issue 2 section 5) and its random-action driver, shared by
+// The simulator benchmark's cases and its random-action driver, shared by
 // `fullcycle-bench sim` and fullcycle-libm-floor.
 #pragma once
 
@@ -12,7 +12,7 @@ namespace fullcycle::apps {
 struct SimCase {
   std::string name;
   env::HighwayConfig config;
-  double target = 0.0;  // the speed target in policy steps per second (issue 2; 0: none)
+  double target = 0.0;  // the speed target in policy steps per second (0: none)
 };
 
 inline std::vector<SimCase> SimCases() {
