@@ -41,6 +41,8 @@ add_library(fullcycle_lib
   key_doc.cc
   replay.cc
   report_data.cc
+  report_plots.cc
+  report_tables.cc
   report_write.cc
   trajectory_compare.cc
   trajectory_file.cc

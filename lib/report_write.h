@@ -1,5 +1,6 @@
 // The outputs of fullcycle-report: the Table-2-shaped table (Markdown and CSV), the list of runs,
-// and the Fig. 4-style learning curves (data files, a gnuplot script, PNGs when gnuplot exists).
+// and the Fig. 4-style learning curves (data files, a gnuplot script, PNGs when gnuplot exists);
+// written by lib/report_tables.cc (the tables) and lib/report_plots.cc (the curves).
 #pragma once
 
 #include <filesystem>
