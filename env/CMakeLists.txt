@@ -9,6 +9,7 @@ set(FULLCYCLE_ENV_SOURCES
   neighbours.cc
   numpy_rng.cc
   observation.cc
+  road.cc
   state_io.cc
 )
 

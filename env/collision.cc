@@ -7,9 +7,17 @@
 #include <limits>
 
 #include "env/math_util.h"
+#include "env/road.h"
 
 namespace fullcycle::env {
 namespace {
+
+static_assert(Road::kStraight, "the x sweep and the road-aligned pair skip: lanes along +x");
+
+// The speeds up to which each skip of the polygon test is exact (AlignedAndApart,
+// SeparatedOnAnEdgeNormal); faster pairs take the polygon test.
+constexpr double kAlignedSkipMaxSpeed = 50.0;      // [m/s]
+constexpr double kSeparatedSkipMaxSpeed = 1000.0;  // [m/s]
 
 struct Point {
   double x;
@@ -124,12 +132,11 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
 // the 1e-6 margin: that normal separates the rectangles before and after the displacement, and
 // are_polygons_intersecting returns "neither intersecting nor will intersect".
 bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
-  constexpr double kAligned = 1e-9;   // [rad]
-  constexpr double kMaxSpeed = 50.0;  // [m/s]
+  constexpr double kAligned = 1e-9;  // [rad]
   return a.cos_h == 1.0 && std::fabs(a.sin_h) <= kAligned && b.cos_h == 1.0 &&
-         std::fabs(b.sin_h) <= kAligned && std::fabs(a.speed) <= kMaxSpeed &&
-         std::fabs(b.speed) <= kMaxSpeed && dt > 0.0 && dt <= 1.0 && std::isfinite(a.x) &&
-         std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
+         std::fabs(b.sin_h) <= kAligned && std::fabs(a.speed) <= kAlignedSkipMaxSpeed &&
+         std::fabs(b.speed) <= kAlignedSkipMaxSpeed && dt > 0.0 && dt <= 1.0 &&
+         std::isfinite(a.x) && std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
          std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
@@ -162,13 +169,12 @@ double GapAlong(const Vehicle& a, const Vehicle& b, double a_half, double nx, do
 bool SeparatedOnAnEdgeNormal(const Vehicle& a, const Vehicle& b, double dt) {
   constexpr double kMargin = 1e-6;        // [m]
   constexpr double kMaxCoordinate = 1e6;  // [m]
-  constexpr double kMaxSpeed = 1e3;       // [m/s]
   const bool within = std::fabs(a.x) <= kMaxCoordinate && std::fabs(a.y) <= kMaxCoordinate &&
                       std::fabs(b.x) <= kMaxCoordinate && std::fabs(b.y) <= kMaxCoordinate &&
-                      std::fabs(a.speed) <= kMaxSpeed && std::fabs(b.speed) <= kMaxSpeed &&
-                      dt > 0.0 && dt <= 1.0 && std::fabs(a.cos_h) <= 1.0 &&
-                      std::fabs(a.sin_h) <= 1.0 && std::fabs(b.cos_h) <= 1.0 &&
-                      std::fabs(b.sin_h) <= 1.0;
+                      std::fabs(a.speed) <= kSeparatedSkipMaxSpeed &&
+                      std::fabs(b.speed) <= kSeparatedSkipMaxSpeed && dt > 0.0 && dt <= 1.0 &&
+                      std::fabs(a.cos_h) <= 1.0 && std::fabs(a.sin_h) <= 1.0 &&
+                      std::fabs(b.cos_h) <= 1.0 && std::fabs(b.sin_h) <= 1.0;
   if (!within) return false;  // NaNs included
   constexpr double kHalfL = kVehicleLength / 2;
   constexpr double kHalfW = kVehicleWidth / 2;

@@ -10,6 +10,8 @@
 namespace fullcycle::env {
 namespace {
 
+static_assert(Road::kStraight, "the lane updates and the aligned step: parallel lanes along +x");
+
 constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bicycle model
 
 // Whether x lies where ClosestLane's longitudinal terms max(x - L, 0) and max(-x, 0) are both +0.
@@ -55,34 +57,6 @@ bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_cur
 }
 
 }  // namespace
-
-int Road::ClosestLane(double x, double y, double heading) const {
-  // distance_with_heading = |r| + max(s - L, 0) + max(-s, 0) + |wrap(heading - 0)|, summed in
-  // that order; the first minimum in lane order wins.
-  const double beyond_end = PyMax(x - kLaneLength, 0.0);
-  const double before_start = PyMax(0.0 - x, 0.0);
-  const double angle = std::fabs(WrapToPi(heading - 0.0));
-  auto distance = [&](int lane) {
-    return std::fabs(Lateral(y, lane)) + beyond_end + before_start + angle;
-  };
-  constexpr int kMaxLanesForShortcut = 100;
-  if (beyond_end + before_start + angle < 1.0 && lanes_count <= kMaxLanesForShortcut) {
-    // The distances are then |r| plus less than 1 m with rounding errors far below a metre,
-    // so only the lanes whose centres bracket y can be the minimum.
-    const auto [first, second] = BracketingLanes(y, lanes_count);
-    return second != first && distance(second) < distance(first) ? second : first;
-  }
-  int best_lane = 0;
-  double best = 0.0;
-  for (int lane = 0; lane < lanes_count; ++lane) {
-    const double d = distance(lane);
-    if (lane == 0 || d < best) {
-      best = d;
-      best_lane = lane;
-    }
-  }
-  return best_lane;
-}
 
 int SpeedToIndex(double speed, const std::vector<double>& target_speeds) {
   const int n = static_cast<int>(target_speeds.size());
@@ -139,10 +113,10 @@ bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
     vehicle.steering = 0.0;
     vehicle.acceleration = -1.0 * vehicle.speed;
   }
-  if (vehicle.speed > kMaxSpeed) {
-    vehicle.acceleration = PyMin(vehicle.acceleration, 1.0 * (kMaxSpeed - vehicle.speed));
-  } else if (vehicle.speed < kMinSpeed) {
-    vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinSpeed - vehicle.speed));
+  if (vehicle.speed > kMaxVehicleSpeed) {
+    vehicle.acceleration = PyMin(vehicle.acceleration, 1.0 * (kMaxVehicleSpeed - vehicle.speed));
+  } else if (vehicle.speed < kMinVehicleSpeed) {
+    vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinVehicleSpeed - vehicle.speed));
   }
 
   if (vehicle.steering == 0.0 && vehicle.heading == 0.0 && !vehicle.has_impact &&

@@ -17,6 +17,8 @@
 namespace fullcycle::env {
 namespace {
 
+static_assert(Road::kStraight, "SpawnX: the front-most vehicle is the one of largest x");
+
 constexpr double kSpawnJitterLow = 0.9;  // create_random offset factor range
 constexpr double kSpawnJitterHigh = 1.1;
 constexpr double kSpawnSpeedLow = 0.7;  // traffic spawn speed range, fraction of the limit

@@ -12,6 +12,8 @@
 namespace fullcycle::env {
 namespace {
 
+static_assert(Road::kStraight, "IDM and MOBIL gaps: the distance along a lane is the x difference");
+
 // 2 sqrt(a * -b) of the desired gap: 2 * np.sqrt(15.0).
 const double kTwoSqrtAb = 2 * std::sqrt(-kIdmComfortAccMax * kIdmComfortAccMin);
 

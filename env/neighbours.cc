@@ -48,6 +48,8 @@ void SortByX(const std::vector<Vehicle>& vehicles, XOrder& order) {
   order.moved = moved;
 }
 
+static_assert(Road::kStraight, "LaneIndex: one x order serves every lane's row");
+
 void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_order,
                       int lanes_count) {
   const int n = static_cast<int>(vehicles.size());

@@ -13,6 +13,8 @@
 namespace fullcycle::env {
 namespace {
 
+static_assert(Road::kStraight, "close_vehicles_to: the distance along the lanes is |dx|");
+
 constexpr int kMaxRows = 64;  // bound on observed rows kept on the stack
 
 // `Vehicle.to_dict` value of a feature; positions and velocities relative to `origin` if set.
@@ -42,8 +44,8 @@ double FeatureValue(const Vehicle& v, Feature feature, const Vehicle* origin) {
 bool FeatureRange(Feature feature, int lanes_count, double& lo, double& hi) {
   switch (feature) {
     case Feature::kX:
-      lo = -5.0 * kMaxSpeed;
-      hi = 5.0 * kMaxSpeed;
+      lo = -5.0 * kMaxVehicleSpeed;
+      hi = 5.0 * kMaxVehicleSpeed;
       return true;
     case Feature::kY:
       lo = -kLaneWidth * lanes_count;
@@ -51,8 +53,8 @@ bool FeatureRange(Feature feature, int lanes_count, double& lo, double& hi) {
       return true;
     case Feature::kVx:
     case Feature::kVy:
-      lo = -2.0 * kMaxSpeed;
-      hi = 2.0 * kMaxSpeed;
+      lo = -2.0 * kMaxVehicleSpeed;
+      hi = 2.0 * kMaxVehicleSpeed;
       return true;
     default:
       return false;

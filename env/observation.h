@@ -9,8 +9,8 @@
 
 namespace fullcycle::env {
 
-inline constexpr double kPerceptionDistance = 5.0 * kMaxSpeed;      // [m] AbstractEnv
-inline constexpr double kSeeBehindDistance = 2.0 * kVehicleLength;  // [m] look-behind limit
+inline constexpr double kPerceptionDistance = 5.0 * kMaxVehicleSpeed;  // [m] AbstractEnv
+inline constexpr double kSeeBehindDistance = 2.0 * kVehicleLength;     // [m] look-behind limit
 
 // Writes config.vehicles_count x features floats (row-major) for vehicles[0] as observer.
 void ObserveKinematics(const std::vector<Vehicle>& vehicles, const ObservationConfig& config,

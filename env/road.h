@@ -13,9 +13,15 @@ struct LanePair {
   int second;
 };
 
-// Lane i runs from (0, 4 i) to (10000, 4 i) with heading 0. In its local frame a world point
-// (x, y) has s = x and r = y - 4 i exactly.
-struct Road {
+// The straight-road assumption: one static segment of parallel lanes along +x, each 4 m wide
+// with heading 0, lane i from (0, 4 i) to (10000, 4 i), so that a world point (x, y) has
+// s = x and r = y - 4 i exactly in lane i's frame. The fast paths rely on it (aligned steps,
+// bracketing lanes, x-sorted lane rows, road-aligned collision pairs) and static_assert
+// Road::kStraight where they do; docs/simulator.md, "The straight-road assumption", lists what
+// a road of another shape must revisit.
+struct StraightRoad {
+  static constexpr bool kStraight = true;  // what the fast paths' static_asserts test
+
   int lanes_count = 4;
   double speed_limit = 30.0;  // [m/s]
 
@@ -53,5 +59,8 @@ struct Road {
   // network.get_closest_lane_index: argmin over lanes of lane.distance_with_heading.
   int ClosestLane(double x, double y, double heading) const;
 };
+
+// The model's road. The fast paths static_assert Road::kStraight (see StraightRoad).
+using Road = StraightRoad;
 
 }  // namespace fullcycle::env

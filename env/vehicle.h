@@ -17,8 +17,8 @@ enum class VehicleKind : std::uint8_t {
 inline constexpr double kVehicleLength = 5.0;                  // [m]
 inline constexpr double kVehicleWidth = 2.0;                   // [m]
 inline constexpr double kVehicleDiagonal = 5.385164807134504;  // [m] sqrt(5^2 + 2^2)
-inline constexpr double kMaxSpeed = 40.0;                      // [m/s]
-inline constexpr double kMinSpeed = -40.0;                     // [m/s]
+inline constexpr double kMaxVehicleSpeed = 40.0;               // [m/s]
+inline constexpr double kMinVehicleSpeed = -40.0;              // [m/s]
 
 // One vehicle. Fields the kind does not use keep their defaults. The doubles first, then the
 // ints and the flags: 128 bytes, aligned to two cache lines (measured +1.5% on each

@@ -25,11 +25,11 @@ Vehicle ReferenceStep(const Vehicle& before, double dt, const Road& road) {
     v.steering = 0.0;
     v.acceleration = -1.0 * v.speed;
   }
-  if (v.speed > kMaxSpeed) {
-    const double bound = 1.0 * (kMaxSpeed - v.speed);  // Python's min: the first wins ties
+  if (v.speed > kMaxVehicleSpeed) {
+    const double bound = 1.0 * (kMaxVehicleSpeed - v.speed);  // Python's min: the first wins ties
     v.acceleration = bound < v.acceleration ? bound : v.acceleration;
-  } else if (v.speed < kMinSpeed) {
-    const double bound = 1.0 * (kMinSpeed - v.speed);
+  } else if (v.speed < kMinVehicleSpeed) {
+    const double bound = 1.0 * (kMinVehicleSpeed - v.speed);
     v.acceleration = bound > v.acceleration ? bound : v.acceleration;
   }
   const double beta = std::atan(0.5 * std::tan(v.steering));
