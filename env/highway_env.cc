@@ -114,9 +114,8 @@ ResetResult HighwayEnv::Reset(std::optional<std::uint64_t> seed) {
   state_.sim_steps = 0;
   state_.episode_started = true;
   SpawnVehicles();
-  lanes_current_ = true;
-  x_order_current_ = false;
-  lane_index_current_ = false;
+  caches_.Invalidate();
+  caches_.lanes_current = true;  // SpawnVehicles gives every vehicle its closest lane
   ResetResult result;
   result.obs = Observe();
   result.info = MakeInfo(-1);
@@ -127,26 +126,29 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   std::vector<Vehicle>& vehicles = state_.vehicles;
   if (first_frame) ApplyMetaAction(vehicles.front(), action, road_, ego_params_);
   // Road.act: every vehicle decides in road order; positions do not change meanwhile.
-  if (!x_order_current_) SortByX(vehicles, x_order_);
-  if (!lane_index_current_) lane_index_.Build(vehicles, x_order_, road_.lanes_count);
+  if (!caches_.x_order_current) SortByX(vehicles, caches_.x_order);
+  if (!caches_.lane_index_current) {
+    caches_.lane_index.Build(vehicles, caches_.x_order, road_.lanes_count);
+  }
   // The ego acts first in road order, but no traffic decision reads what the ego's control
   // writes (its steering and acceleration) and the ego's control reads nothing traffic decides:
   // it runs last, next to the ego's step (measured about 1% faster).
   const double dt = 1.0 / config_.simulation_frequency;
-  ActTraffic(vehicles, road_, lane_index_, dt, traffic_);
+  ActTraffic(vehicles, road_, caches_.lane_index, dt, traffic_);
   // The road's one ego is its first vehicle (SpawnVehicles puts it there, RemoveVehicle keeps it).
   if (vehicles.front().kind == VehicleKind::kEgo) EgoControl(vehicles.front(), ego_params_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
   bool same_lane_rows = true;
-  for (Vehicle& v : vehicles) same_lane_rows &= KinematicStep(v, dt, road_, lanes_current_);
-  lanes_current_ = true;
-  SortByX(vehicles, x_order_);
-  x_order_current_ = true;
+  for (Vehicle& v : vehicles) same_lane_rows &= KinematicStep(v, dt, road_, caches_.lanes_current);
+  caches_.lanes_current = true;
+  SortByX(vehicles, caches_.x_order);
+  caches_.x_order_current = true;
   // The rows keep their members and order (the neighbour search reads x off the vehicles). With
   // equal x's, rare, Build runs again for its tie flags (a flag left set from an earlier tie only
   // sends Find the careful way, same result).
-  lane_index_current_ = same_lane_rows && !x_order_.moved && !x_order_.has_ties;
-  HandleCollisions(vehicles, x_order_, dt, collisions_);
+  caches_.lane_index_current =
+      same_lane_rows && !caches_.x_order.moved && !caches_.x_order.has_ties;
+  HandleCollisions(vehicles, caches_.x_order, dt, collisions_);
   ++state_.sim_steps;
 }
 
@@ -254,8 +256,7 @@ void HighwayEnv::AddStaticVehicle(double x, int lane) {
   v.y = Road::LaneCenter(lane);
   v.lane = v.target_lane = lane;
   state_.vehicles.push_back(v);
-  x_order_current_ = false;
-  lane_index_current_ = false;
+  caches_.Invalidate();
 }
 
 void HighwayEnv::RemoveVehicle(std::size_t index) {
@@ -263,8 +264,7 @@ void HighwayEnv::RemoveVehicle(std::size_t index) {
     throw std::out_of_range("RemoveVehicle: bad index");
   }
   state_.vehicles.erase(state_.vehicles.begin() + static_cast<std::ptrdiff_t>(index));
-  x_order_current_ = false;
-  lane_index_current_ = false;
+  caches_.Invalidate();
 }
 
 }  // namespace fullcycle::env

@@ -45,9 +45,7 @@ class HighwayEnv : public Env {
   // Restores a state saved from this env (same config).
   void set_state(const EnvState& state) {
     state_ = state;
-    lanes_current_ = false;
-    x_order_current_ = false;
-    lane_index_current_ = false;
+    caches_.Invalidate();
   }
 
   const Vehicle& ego() const { return state_.vehicles.front(); }
@@ -74,22 +72,28 @@ class HighwayEnv : public Env {
   void SimulateFrame(bool first_frame, int action);
   Info MakeInfo(int action) const;
 
+  // What a frame computes and later frames reuse while it holds. SimulateFrame sets the flags;
+  // Invalidate() is the one place that drops them all (a reset, set_state, a change of the
+  // vehicle list).
+  struct FrameCaches {
+    // Every moving vehicle's lane is the closest lane of its position.
+    bool lanes_current = false;
+    XOrder x_order;  // the vehicles sorted by (x, index), see SortByX
+    // x_order is sorted for the current vehicles and positions (nothing moves after the
+    // collision pass that sorts it).
+    bool x_order_current = false;
+    LaneIndex lane_index;  // the neighbour search's lane rows
+    // lane_index holds the rows of the current vehicles, positions and lanes.
+    bool lane_index_current = false;
+
+    void Invalidate() { lanes_current = x_order_current = lane_index_current = false; }
+  };
+
   HighwayConfig config_;
   Road road_;
   EgoParams ego_params_;
   EnvState state_;
-  // Every moving vehicle's lane is the closest lane of its position: true after Reset and every
-  // frame, false after set_state (which may bring any state).
-  bool lanes_current_ = false;
-  XOrder x_order_;  // the vehicles sorted by (x, index), see SortByX
-  // x_order_ is sorted for the current vehicles and positions: true from the collision pass
-  // (nothing moves after it) until a reset, set_state or a change of the vehicle list.
-  bool x_order_current_ = false;
-  LaneIndex lane_index_;  // the neighbour search's lane rows
-  // lane_index_ holds the rows of the current vehicles, positions and lanes: true from a frame's
-  // end where no vehicle's rows and no x order changed (KinematicStep, SortByX tell), until a
-  // reset, set_state or a change of the vehicle list.
-  bool lane_index_current_ = false;
+  FrameCaches caches_;
   TrafficScratch traffic_;       // per-frame scratch of the traffic decisions
   CollisionScratch collisions_;  // per-frame scratch of the collision pass
 };
