@@ -35,8 +35,8 @@ Rectangle Corners(const Vehicle& v) {
   constexpr double kHalfW = kVehicleWidth / 2;
   const Point local[4] = {
       {-kHalfL, -kHalfW}, {-kHalfL, kHalfW}, {kHalfL, kHalfW}, {kHalfL, -kHalfW}};
-  const double c = v.cos_h;
-  const double s = v.sin_h;
+  const double c = v.heading.cos();
+  const double s = v.heading.sin();
   Rectangle r{};
   for (int i = 0; i < 4; ++i) {
     // (rotation @ points).T + position, with rotation [[c, -s], [s, c]].
@@ -133,11 +133,11 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
 // are_polygons_intersecting returns "neither intersecting nor will intersect".
 bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
   constexpr double kAligned = 1e-9;  // [rad]
-  return a.cos_h == 1.0 && std::fabs(a.sin_h) <= kAligned && b.cos_h == 1.0 &&
-         std::fabs(b.sin_h) <= kAligned && std::fabs(a.speed) <= kAlignedSkipMaxSpeed &&
-         std::fabs(b.speed) <= kAlignedSkipMaxSpeed && dt > 0.0 && dt <= 1.0 &&
-         std::isfinite(a.x) && std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
-         std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
+  return a.heading.cos() == 1.0 && std::fabs(a.heading.sin()) <= kAligned &&
+         b.heading.cos() == 1.0 && std::fabs(b.heading.sin()) <= kAligned &&
+         std::fabs(a.speed) <= kAlignedSkipMaxSpeed && std::fabs(b.speed) <= kAlignedSkipMaxSpeed &&
+         dt > 0.0 && dt <= 1.0 && std::isfinite(a.x) && std::isfinite(b.x) && std::isfinite(a.y) &&
+         std::isfinite(b.y) && std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
 // The gap along the unit axis (nx, ny) between rectangle a (half-extent `a_half` along it) and
@@ -147,8 +147,8 @@ double GapAlong(const Vehicle& a, const Vehicle& b, double a_half, double nx, do
                 double dt) {
   constexpr double kHalfL = kVehicleLength / 2;
   constexpr double kHalfW = kVehicleWidth / 2;
-  const double b_half = kHalfL * std::fabs(b.cos_h * nx + b.sin_h * ny) +
-                        kHalfW * std::fabs(b.cos_h * ny - b.sin_h * nx);
+  const double b_half = kHalfL * std::fabs(b.heading.cos() * nx + b.heading.sin() * ny) +
+                        kHalfW * std::fabs(b.heading.cos() * ny - b.heading.sin() * nx);
   const double centres = std::fabs((b.x - a.x) * nx + (b.y - a.y) * ny);
   const double travel = std::fabs(((a.vx() - b.vx()) * nx + (a.vy() - b.vy()) * ny) * dt);
   return centres - a_half - b_half - travel;
@@ -163,9 +163,9 @@ double GapAlong(const Vehicle& a, const Vehicle& b, double a_half, double nx, do
 // the margin: its edge normals come from rounded corners (their directions within about
 // 2 ulp(1e6) / W = 1.2e-10 rad of these, which over the broad phase's reach, at most 1,006 m
 // between the centres, is 1.2e-7 m), its projections are rounded within 4 ulp(1e6) = 5e-10 m each,
-// and cos_h^2 + sin_h^2 is 1 within 1e-15 (they are glibc's cosine and sine of the heading: only
-// SinCos writes them, and a vehicle starts with 1 and 0), so the axes here are unit ones within
-// 1e-15 too.
+// and cos^2 + sin^2 of a heading is 1 within 1e-15 (they are glibc's cosine and sine of the angle:
+// only Heading::Set writes them, and a heading starts with 1 and 0), so the axes here are unit ones
+// within 1e-15 too.
 bool SeparatedOnAnEdgeNormal(const Vehicle& a, const Vehicle& b, double dt) {
   constexpr double kMargin = 1e-6;        // [m]
   constexpr double kMaxCoordinate = 1e6;  // [m]
@@ -173,16 +173,16 @@ bool SeparatedOnAnEdgeNormal(const Vehicle& a, const Vehicle& b, double dt) {
                       std::fabs(b.x) <= kMaxCoordinate && std::fabs(b.y) <= kMaxCoordinate &&
                       std::fabs(a.speed) <= kSeparatedSkipMaxSpeed &&
                       std::fabs(b.speed) <= kSeparatedSkipMaxSpeed && dt > 0.0 && dt <= 1.0 &&
-                      std::fabs(a.cos_h) <= 1.0 && std::fabs(a.sin_h) <= 1.0 &&
-                      std::fabs(b.cos_h) <= 1.0 && std::fabs(b.sin_h) <= 1.0;
+                      std::fabs(a.heading.cos()) <= 1.0 && std::fabs(a.heading.sin()) <= 1.0 &&
+                      std::fabs(b.heading.cos()) <= 1.0 && std::fabs(b.heading.sin()) <= 1.0;
   if (!within) return false;  // NaNs included
   constexpr double kHalfL = kVehicleLength / 2;
   constexpr double kHalfW = kVehicleWidth / 2;
   // Across a's heading first: side by side on neighbouring lanes, the usual pair.
-  return GapAlong(a, b, kHalfW, -a.sin_h, a.cos_h, dt) > kMargin ||
-         GapAlong(b, a, kHalfW, -b.sin_h, b.cos_h, dt) > kMargin ||
-         GapAlong(a, b, kHalfL, a.cos_h, a.sin_h, dt) > kMargin ||
-         GapAlong(b, a, kHalfL, b.cos_h, b.sin_h, dt) > kMargin;
+  return GapAlong(a, b, kHalfW, -a.heading.sin(), a.heading.cos(), dt) > kMargin ||
+         GapAlong(b, a, kHalfW, -b.heading.sin(), b.heading.cos(), dt) > kMargin ||
+         GapAlong(a, b, kHalfL, a.heading.cos(), a.heading.sin(), dt) > kMargin ||
+         GapAlong(b, a, kHalfL, b.heading.cos(), b.heading.sin(), dt) > kMargin;
 }
 
 // The rest of handle_collisions for a pair that passed the broad phase: the polygon test, then

@@ -29,9 +29,9 @@ bool NearCentre(double y, int lane) {
 // for a finite heading) is the same for every lane: the lane is still the closest. Returns
 // whether it was kept so.
 bool UpdateLane(Vehicle& vehicle, const Road& road) {
-  const bool near_centre = NearCentre(vehicle.y, vehicle.lane) && std::isfinite(vehicle.heading) &&
-                           WithinLaneSpan(vehicle.x);
-  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+  const bool near_centre = NearCentre(vehicle.y, vehicle.lane) &&
+                           std::isfinite(vehicle.heading.angle()) && WithinLaneSpan(vehicle.x);
+  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading.angle());
   return near_centre;
 }
 
@@ -39,16 +39,16 @@ bool UpdateLane(Vehicle& vehicle, const Road& road) {
 // most vehicles), no impact pending and a finite speed, with its libm values written out: tan,
 // atan and sin return the zero, cos 1, and 0.5 * +-0 is +-0. Every operation on the vehicle's
 // fields is the general step's, in its order. The products with zeros are zeros, so y and the
-// heading compare equal to before (cos_h and sin_h stay), and the lane can only change where the
-// general step would search for it.
+// heading compare equal to before (its cosine and sine stay), and the lane can only change where
+// the general step would search for it.
 bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
   const double x_before = vehicle.x;
   const double beta = 0.5 * vehicle.steering;
-  const double course = vehicle.heading + beta;
+  const double course = vehicle.heading.angle() + beta;
   vehicle.x += (vehicle.speed * 1.0) * dt;
   vehicle.y += (vehicle.speed * course) * dt;
   // (speed * beta) / L/2 is a signed zero (beta is), which * (1 / L/2) gives as well.
-  vehicle.heading += ((vehicle.speed * beta) * (1 / kHalfLength)) * dt;
+  vehicle.heading.Set(vehicle.heading.angle() + ((vehicle.speed * beta) * (1 / kHalfLength)) * dt);
   vehicle.speed += vehicle.acceleration * dt;
   const bool same_lane_rows =
       lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
@@ -73,7 +73,7 @@ double SteeringControlOffCentre(const Vehicle& vehicle, int target_lane) {
       Asin(Clip(lateral_speed_command / NotZero(vehicle.speed), -1.0, 1.0));
   // The lane heading ahead is 0 on a straight road.
   const double heading_ref = 0.0 + Clip(heading_command, -kPi / 4, kPi / 4);
-  const double heading_rate_command = kKpHeading * WrapToPi(heading_ref - vehicle.heading);
+  const double heading_rate_command = kKpHeading * WrapToPi(heading_ref - vehicle.heading.angle());
   const double slip_angle_command =
       Asin(Clip(kHalfLength / NotZero(vehicle.speed) * heading_rate_command, -1.0, 1.0));
   const double steering = Atan(2 * Tan(slip_angle_command));
@@ -119,14 +119,14 @@ bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
     vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinVehicleSpeed - vehicle.speed));
   }
 
-  if (vehicle.steering == 0.0 && vehicle.heading == 0.0 && !vehicle.has_impact &&
+  if (vehicle.steering == 0.0 && vehicle.heading.angle() == 0.0 && !vehicle.has_impact &&
       std::isfinite(vehicle.speed)) {
     return AlignedStep(vehicle, dt, road, lane_is_current);
   }
   const double x_before = vehicle.x;
   const double y_before = vehicle.y;
   const double beta = Atan(0.5 * Tan(vehicle.steering));
-  const double course = vehicle.heading + beta;
+  const double course = vehicle.heading.angle() + beta;
   double sin_course = 0.0;
   double cos_course = 0.0;
   SinCos(course, sin_course, cos_course);
@@ -138,15 +138,12 @@ bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
     vehicle.crashed = true;
     vehicle.has_impact = false;
   }
-  const double heading_before = vehicle.heading;
-  vehicle.heading += ((vehicle.speed * Sin(beta)) / kHalfLength) * dt;
-  if (vehicle.heading != heading_before) {
-    SinCos(vehicle.heading, vehicle.sin_h, vehicle.cos_h);
-  }
+  const double heading_before = vehicle.heading.angle();
+  vehicle.heading.Set(heading_before + ((vehicle.speed * Sin(beta)) / kHalfLength) * dt);
   vehicle.speed += vehicle.acceleration * dt;
   // With y and the heading unchanged and x within the lane span before and after, every lane
   // distance is the same as before the step, so is their argmin.
-  const bool same_distances = vehicle.y == y_before && vehicle.heading == heading_before &&
+  const bool same_distances = vehicle.y == y_before && vehicle.heading.angle() == heading_before &&
                               WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
   if (lane_is_current && same_distances) return true;
   // Near the centre of the same lane before and after, within the span: in its own lane's row

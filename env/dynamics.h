@@ -34,7 +34,7 @@ double SteeringControlOffCentre(const Vehicle& vehicle, int target_lane);
 // centre and aligned with it (most vehicles, inlined), every term is (signed) zero.
 static_assert(Road::kStraight, "SteeringControl: lanes along +x with heading 0");
 inline double SteeringControl(const Vehicle& vehicle, int target_lane) {
-  if (Road::Lateral(vehicle.y, target_lane) == 0.0 && vehicle.heading == 0.0) return 0.0;
+  if (Road::Lateral(vehicle.y, target_lane) == 0.0 && vehicle.heading.angle() == 0.0) return 0.0;
   return SteeringControlOffCentre(vehicle, target_lane);
 }
 

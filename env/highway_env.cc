@@ -80,7 +80,7 @@ void HighwayEnv::SpawnVehicles() {
   ego.speed = config_.ego_initial_speed;
   ego.x = SpawnX(ego.speed, config_.ego_spacing);
   ego.y = Road::LaneCenter(ego.lane);
-  ego.lane = road_.ClosestLane(ego.x, ego.y, ego.heading);
+  ego.lane = road_.ClosestLane(ego.x, ego.y, ego.heading.angle());
   ego.target_lane = ego.lane;
   ego.target_speed = ego.speed;
   ego.speed_index = SpeedToIndex(ego.target_speed, ego_params_.target_speeds);
@@ -98,7 +98,7 @@ void HighwayEnv::SpawnVehicles() {
                                                         kSpawnSpeedHigh * road_.speed_limit);
     v.x = SpawnX(v.speed, spacing);
     v.y = Road::LaneCenter(v.lane);
-    v.lane = road_.ClosestLane(v.x, v.y, v.heading);
+    v.lane = road_.ClosestLane(v.x, v.y, v.heading.angle());
     v.target_lane = v.lane;
     v.target_speed = v.speed;
     v.timer = PyMod((v.x + v.y) * kPi, kLaneChangeDelay);
@@ -199,7 +199,7 @@ RewardTerms HighwayEnv::ComputeRewardTerms() const {
   const int n = road_.lanes_count;
   terms.right_lane =
       static_cast<double>(ego.target_lane) / static_cast<double>(n - 1 > 1 ? n - 1 : 1);
-  const double forward_speed = ego.speed * ego.cos_h;
+  const double forward_speed = ego.speed * ego.heading.cos();
   const double scaled =
       Lmap(forward_speed, config_.reward_speed_range[0], config_.reward_speed_range[1], 0.0, 1.0);
   terms.high_speed = Clip(scaled, 0.0, 1.0);

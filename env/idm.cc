@@ -23,7 +23,8 @@ const Vehicle* At(const std::vector<Vehicle>& vehicles, int index) {
 
 // IDM desired gap d* of `ego` behind `front` (projected relative speed; may be negative).
 [[gnu::always_inline]] inline double DesiredGap(const Vehicle& ego, const Vehicle& front) {
-  const double dv = (ego.vx() - front.vx()) * ego.cos_h + (ego.vy() - front.vy()) * ego.sin_h;
+  const double dv =
+      (ego.vx() - front.vx()) * ego.heading.cos() + (ego.vy() - front.vy()) * ego.heading.sin();
   return kIdmDistanceWanted + ego.speed * kIdmTimeWanted + ego.speed * dv / kTwoSqrtAb;
 }
 

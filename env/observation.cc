@@ -31,11 +31,11 @@ double FeatureValue(const Vehicle& v, Feature feature, const Vehicle* origin) {
     case Feature::kVy:
       return origin ? v.vy() - origin->vy() : v.vy();
     case Feature::kHeading:
-      return v.heading;
+      return v.heading.angle();
     case Feature::kCosH:
-      return v.cos_h;
+      return v.heading.cos();
     case Feature::kSinH:
-      return v.sin_h;
+      return v.heading.sin();
   }
   return 0.0;
 }

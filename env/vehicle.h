@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "env/math_util.h"
+
 namespace fullcycle::env {
 
 // What drives a vehicle.
@@ -20,15 +22,35 @@ inline constexpr double kVehicleDiagonal = 5.385164807134504;  // [m] sqrt(5^2 +
 inline constexpr double kMaxVehicleSpeed = 40.0;               // [m/s]
 inline constexpr double kMinVehicleSpeed = -40.0;              // [m/s]
 
+// A heading [rad] (from +x towards +y, never wrapped) with its cosine and sine, which IDM, the
+// collision test and the observation read every frame: only Set writes them, so they stay in
+// step (and a heading that does not change costs no libm call).
+class Heading {
+ public:
+  double angle() const { return angle_; }
+  double cos() const { return cos_; }
+  double sin() const { return sin_; }
+
+  // Sets the angle; the cosine and sine are recomputed unless it compares equal to the old one
+  // (a zero of the other sign included: they are then an equal angle's).
+  void Set(double angle) {
+    if (angle != angle_) SinCos(angle, sin_, cos_);
+    angle_ = angle;
+  }
+
+ private:
+  double angle_ = 0.0;
+  double cos_ = 1.0;
+  double sin_ = 0.0;
+};
+
 // One vehicle. Fields the kind does not use keep their defaults. The doubles first, then the
 // ints and the flags: 128 bytes, aligned to two cache lines (measured +1.5% on each
 // fullcycle-bench case against the earlier order, 144 bytes and unaligned).
 struct alignas(64) Vehicle {
   double x = 0.0;             // [m] longitudinal world position
   double y = 0.0;             // [m] lateral world position (grows towards higher lane ids)
-  double heading = 0.0;       // [rad] from +x towards +y, never wrapped
-  double cos_h = 1.0;         // cos(heading), kept in step with heading (saves libm calls)
-  double sin_h = 0.0;         // sin(heading), kept in step with heading
+  Heading heading;            // [rad] with its cosine and sine
   double speed = 0.0;         // [m/s]
   double steering = 0.0;      // [rad] stored action
   double acceleration = 0.0;  // [m/s^2] stored action
@@ -46,8 +68,8 @@ struct alignas(64) Vehicle {
   bool check_collisions = true;  // false for traffic in highway-fast-v0
   bool collidable = true;
 
-  double vx() const { return speed * cos_h; }  // highway-env `velocity` = speed * direction
-  double vy() const { return speed * sin_h; }
+  double vx() const { return speed * heading.cos(); }  // highway-env `velocity` = speed * direction
+  double vy() const { return speed * heading.sin(); }
   // Whether the vehicle runs the ControlledVehicle controllers (ego and IDM traffic).
   bool IsControlled() const { return kind != VehicleKind::kStatic; }
 };

@@ -15,7 +15,7 @@ VehicleRecord MakeVehicleRecord(const env::HighwayEnv& env, const env::Vehicle& 
   record.is_ego = vehicle.kind == env::VehicleKind::kEgo;
   record.x = vehicle.x;
   record.y = vehicle.y;
-  record.heading = vehicle.heading;
+  record.heading = vehicle.heading.angle();
   record.speed = vehicle.speed;
   record.lane = vehicle.lane;
   record.crashed = vehicle.crashed;

@@ -16,11 +16,20 @@
 namespace fullcycle::env {
 namespace {
 
-// Vehicle.step(dt) (clip_actions included), cos_h and sin_h recomputed where the heading changed.
+// What a step leaves: the vehicle, and the cosine and sine its heading should hold.
+struct Stepped {
+  Vehicle vehicle;
+  double cos_h = 1.0;
+  double sin_h = 0.0;
+};
+
+// Vehicle.step(dt) (clip_actions included), the heading's cosine and sine recomputed with glibc's
+// calls where the heading changed.
 // (Takes a reference: a Vehicle by value, 64-byte aligned, makes GCC print an ABI note.)
-Vehicle ReferenceStep(const Vehicle& before, double dt, const Road& road) {
-  Vehicle v = before;
-  if (v.kind == VehicleKind::kStatic) return v;
+Stepped ReferenceStep(const Vehicle& before, double dt, const Road& road) {
+  Stepped stepped{before, before.heading.cos(), before.heading.sin()};
+  Vehicle& v = stepped.vehicle;
+  if (v.kind == VehicleKind::kStatic) return stepped;
   if (v.crashed) {
     v.steering = 0.0;
     v.acceleration = -1.0 * v.speed;
@@ -33,23 +42,24 @@ Vehicle ReferenceStep(const Vehicle& before, double dt, const Road& road) {
     v.acceleration = bound > v.acceleration ? bound : v.acceleration;
   }
   const double beta = std::atan(0.5 * std::tan(v.steering));
-  v.x += (v.speed * std::cos(v.heading + beta)) * dt;
-  v.y += (v.speed * std::sin(v.heading + beta)) * dt;
+  v.x += (v.speed * std::cos(v.heading.angle() + beta)) * dt;
+  v.y += (v.speed * std::sin(v.heading.angle() + beta)) * dt;
   if (v.has_impact) {
     v.x += v.impact_x;
     v.y += v.impact_y;
     v.crashed = true;
     v.has_impact = false;
   }
-  const double heading_before = v.heading;
-  v.heading += ((v.speed * std::sin(beta)) / (kVehicleLength / 2)) * dt;
-  if (v.heading != heading_before) {
-    v.cos_h = std::cos(v.heading);
-    v.sin_h = std::sin(v.heading);
+  const double heading_before = v.heading.angle();
+  const double heading = heading_before + ((v.speed * std::sin(beta)) / (kVehicleLength / 2)) * dt;
+  if (heading != heading_before) {
+    stepped.cos_h = std::cos(heading);
+    stepped.sin_h = std::sin(heading);
   }
+  v.heading.Set(heading);
   v.speed += v.acceleration * dt;
-  v.lane = road.ClosestLane(v.x, v.y, v.heading);
-  return v;
+  v.lane = road.ClosestLane(v.x, v.y, heading);
+  return stepped;
 }
 
 // The same double, signed zeros told apart; any two NaNs count as the same (their sign and
@@ -59,12 +69,13 @@ bool SameBits(double a, double b) {
   return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
 }
 
-void RequireSameState(const Vehicle& v, const Vehicle& expected) {
+void RequireSameState(const Vehicle& v, const Stepped& stepped) {
+  const Vehicle& expected = stepped.vehicle;
   REQUIRE(SameBits(v.x, expected.x));
   REQUIRE(SameBits(v.y, expected.y));
-  REQUIRE(SameBits(v.heading, expected.heading));
-  REQUIRE(SameBits(v.cos_h, expected.cos_h));
-  REQUIRE(SameBits(v.sin_h, expected.sin_h));
+  REQUIRE(SameBits(v.heading.angle(), expected.heading.angle()));
+  REQUIRE(SameBits(v.heading.cos(), stepped.cos_h));
+  REQUIRE(SameBits(v.heading.sin(), stepped.sin_h));
   REQUIRE(SameBits(v.speed, expected.speed));
   REQUIRE(SameBits(v.steering, expected.steering));
   REQUIRE(SameBits(v.acceleration, expected.acceleration));
@@ -130,16 +141,16 @@ TEST_CASE("a kinematic step equals Vehicle.step with glibc's calls, signed zeros
       v.impact_y = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.5, 0.5);
     }
     const bool lane_is_current = rng.Integers(2) == 0;
-    v.lane = lane_is_current ? road.ClosestLane(v.x, v.y, v.heading)
+    v.lane = lane_is_current ? road.ClosestLane(v.x, v.y, v.heading.angle())
                              : static_cast<int>(rng.Integers(road.lanes_count));
     const double dts[] = {0.1, 1.0 / 15, 1.0, 1.0 / 30};
     const double dt = pick(dts);
-    if (v.kind != VehicleKind::kStatic && v.heading == 0.0 && (v.steering == 0.0 || v.crashed) &&
-        !v.has_impact && std::isfinite(v.speed)) {
+    if (v.kind != VehicleKind::kStatic && v.heading.angle() == 0.0 &&
+        (v.steering == 0.0 || v.crashed) && !v.has_impact && std::isfinite(v.speed)) {
       ++aligned;  // takes the aligned step
     }
 
-    const Vehicle expected = ReferenceStep(v, dt, road);
+    const Stepped expected = ReferenceStep(v, dt, road);
     KinematicStep(v, dt, road, lane_is_current);
     INFO("case " << k);
     RequireSameState(v, expected);
@@ -162,9 +173,9 @@ TEST_CASE("an aligned step into the lanes' span from far outside it updates the 
         for (const bool forward : {true, false}) {
           Vehicle v = testing::VehicleAt(forward ? -100.0 : kLaneLength + 100.0, y, 0.0,
                                          forward ? 1000.0 : -1000.0);
-          v.lane = road.ClosestLane(v.x, v.y, v.heading);
-          const Vehicle expected = ReferenceStep(v, 0.1, road);
-          if (expected.lane != v.lane) ++changed;
+          v.lane = road.ClosestLane(v.x, v.y, v.heading.angle());
+          const Stepped expected = ReferenceStep(v, 0.1, road);
+          if (expected.vehicle.lane != v.lane) ++changed;
           KinematicStep(v, 0.1, road, true);
           RequireSameState(v, expected);
         }

@@ -154,12 +154,12 @@ TEST_CASE("a kinematic step leaves the vehicle on the closest lane", "[env][neig
     v.steering = rng.Integers(2) == 0 ? 0.0 : rng.Uniform(-0.5, 0.5);
     // With lane_is_current the lane must be the closest one before the step; without, any lane.
     const bool lane_is_current = rng.Integers(2) == 0;
-    v.lane = lane_is_current ? ArgminLane(road, v.x, v.y, v.heading)
+    v.lane = lane_is_current ? ArgminLane(road, v.x, v.y, v.heading.angle())
                              : static_cast<int>(rng.Integers(road.lanes_count));
     const double dt = rng.Integers(2) == 0 ? 0.1 : 1.0 / 15;
     KinematicStep(v, dt, road, lane_is_current);
     if (std::fabs(Road::Lateral(v.y, v.lane)) < 1.0) ++near_centre;
-    REQUIRE(v.lane == ArgminLane(road, v.x, v.y, v.heading));
+    REQUIRE(v.lane == ArgminLane(road, v.x, v.y, v.heading.angle()));
   }
   CHECK(near_centre > 50000);
 }
@@ -186,9 +186,7 @@ TEST_CASE("where every kinematic step keeps its lane rows and no order changes, 
       v.x = rng.Integers(20) == 0 ? rng.Uniform(-10.0, 10.0) + (rng.Integers(2) ? kLaneLength : 0.0)
                                   : v.x * 40.0;
       const double headings[] = {0.0, 0.0, 0.0, 1e-13, -1e-9, rng.Uniform(-0.3, 0.3)};
-      v.heading = headings[rng.Integers(std::size(headings))];
-      v.cos_h = std::cos(v.heading);
-      v.sin_h = std::sin(v.heading);
+      v.heading.Set(headings[rng.Integers(std::size(headings))]);
       v.steering = rng.Integers(3) == 0 ? rng.Uniform(-1e-6, 1e-6) : 0.0;
       if (rng.Integers(10) == 0) v.steering = rng.Uniform(-0.5, 0.5);
       v.speed = rng.Uniform(0.0, 35.0);
