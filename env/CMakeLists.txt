@@ -3,6 +3,7 @@ set(FULLCYCLE_ENV_SOURCES
   certified_pow.cc
   collision.cc
   config.cc
+  dcheck.cc
   dynamics.cc
   highway_env.cc
   idm.cc
@@ -12,6 +13,9 @@ set(FULLCYCLE_ENV_SOURCES
   road.cc
   state_io.cc
 )
+# Its own object, outside the unity build: only the debug checks' failures (and tests) reach it,
+# so a Release link does not pull it in, and the model's translation unit is as without it.
+set_source_files_properties(dcheck.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # fullcycle_env_library(<target>): the model's library; env_libm_trace adds the libm call hook.
 function(fullcycle_env_library target)
@@ -41,8 +45,11 @@ if(NOT FULLCYCLE_ENV_IPO)
 endif()
 
 fullcycle_env_library(fullcycle_env)
+# Debug builds check the model's cached values against a recomputation (env/dcheck.h).
+target_compile_definitions(fullcycle_env PUBLIC $<$<CONFIG:Debug>:FULLCYCLE_DEBUG_CHECKS>)
 
 # The same model reporting every per-frame libm call to TraceLibm (env/math_util.h), for
-# fullcycle-libm-floor only: never link it together with fullcycle_env.
+# fullcycle-libm-floor only: never link it together with fullcycle_env. No debug checks there:
+# their recomputations would count as libm calls.
 fullcycle_env_library(fullcycle_env_libm_trace)
 target_compile_definitions(fullcycle_env_libm_trace PUBLIC FULLCYCLE_LIBM_TRACE)

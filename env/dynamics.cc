@@ -48,7 +48,7 @@ bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_cur
   vehicle.x += (vehicle.speed * 1.0) * dt;
   vehicle.y += (vehicle.speed * course) * dt;
   // (speed * beta) / L/2 is a signed zero (beta is), which * (1 / L/2) gives as well.
-  vehicle.heading.Set(vehicle.heading.angle() + ((vehicle.speed * beta) * (1 / kHalfLength)) * dt);
+  vehicle.heading.AddSignedZero(((vehicle.speed * beta) * (1 / kHalfLength)) * dt);
   vehicle.speed += vehicle.acceleration * dt;
   const bool same_lane_rows =
       lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);

@@ -122,8 +122,48 @@ ResetResult HighwayEnv::Reset(std::optional<std::uint64_t> seed) {
   return result;
 }
 
+#ifdef FULLCYCLE_DEBUG_CHECKS  // only FULLCYCLE_DCHECK calls them
+bool HighwayEnv::HeadingsMatch() const {
+  for (const Vehicle& v : state_.vehicles) {
+    if (!v.heading.CacheMatches()) return false;
+  }
+  return true;
+}
+
+bool HighwayEnv::LanesMatch() const {
+  for (const Vehicle& v : state_.vehicles) {
+    if (v.IsControlled() && v.lane != road_.ClosestLane(v.x, v.y, v.heading.angle())) return false;
+  }
+  return true;
+}
+
+bool HighwayEnv::XOrderMatches() const {
+  XOrder sorted = caches_.x_order;
+  SortByX(state_.vehicles, sorted);
+  const XOrder& kept = caches_.x_order;
+  if (sorted.index != kept.index || sorted.has_ties != kept.has_ties ||
+      sorted.max_speed != kept.max_speed || sorted.x.size() != kept.x.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < kept.x.size(); ++k) {
+    if (!EqualOrBothNan(sorted.x[k], kept.x[k])) return false;
+  }
+  return true;
+}
+
+bool HighwayEnv::LaneIndexMatches() const {
+  LaneIndex rebuilt;
+  rebuilt.Build(state_.vehicles, caches_.x_order, road_.lanes_count);
+  return caches_.lane_index.HoldsRowsOf(rebuilt);
+}
+#endif
+
 void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   std::vector<Vehicle>& vehicles = state_.vehicles;
+  FULLCYCLE_DCHECK(HeadingsMatch());
+  FULLCYCLE_DCHECK(!caches_.lanes_current || LanesMatch());
+  FULLCYCLE_DCHECK(!caches_.x_order_current || XOrderMatches());
+  FULLCYCLE_DCHECK(!caches_.lane_index_current || LaneIndexMatches());
   if (first_frame) ApplyMetaAction(vehicles.front(), action, road_, ego_params_);
   // Road.act: every vehicle decides in road order; positions do not change meanwhile.
   if (!caches_.x_order_current) SortByX(vehicles, caches_.x_order);

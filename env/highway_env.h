@@ -8,6 +8,7 @@
 
 #include "env/collision.h"
 #include "env/config.h"
+#include "env/dcheck.h"
 #include "env/dynamics.h"
 #include "env/idm.h"
 #include "env/neighbours.h"
@@ -66,10 +67,18 @@ class HighwayEnv : public Env {
   void RemoveVehicle(std::size_t index);
 
  private:
+  friend struct testing::DcheckAccess;
+
   void SpawnVehicles();
   // x of a vehicle created by create_random with this speed and spacing factor (draws jitter).
   double SpawnX(double speed, double spacing);
   void SimulateFrame(bool first_frame, int action);
+  // The debug builds' checks of what SimulateFrame reuses against a recomputation: every
+  // heading's cosine and sine, and each cache it holds valid.
+  bool HeadingsMatch() const;
+  bool LanesMatch() const;
+  bool XOrderMatches() const;
+  bool LaneIndexMatches() const;
   Info MakeInfo(int action) const;
 
   // What a frame computes and later frames reuse while it holds. SimulateFrame sets the flags;

@@ -107,6 +107,23 @@ void LaneIndex::Build(const std::vector<Vehicle>& vehicles, const XOrder& x_orde
   }
 }
 
+#ifdef FULLCYCLE_DEBUG_CHECKS  // only FULLCYCLE_DCHECK calls it
+bool LaneIndex::HoldsRowsOf(const LaneIndex& rebuilt) const {
+  if (capacity_ != rebuilt.capacity_ || counts_ != rebuilt.counts_ ||
+      own_position_ != rebuilt.own_position_ || has_ties_.size() != rebuilt.has_ties_.size()) {
+    return false;
+  }
+  for (std::size_t lane = 0; lane < counts_.size(); ++lane) {
+    if (rebuilt.has_ties_[lane] && !has_ties_[lane]) return false;
+    const std::size_t row = lane * static_cast<std::size_t>(capacity_);
+    for (std::size_t e = row; e < row + static_cast<std::size_t>(counts_[lane]); ++e) {
+      if (members_[e] != rebuilt.members_[e]) return false;
+    }
+  }
+  return true;
+}
+#endif
+
 int LaneIndex::LowerBound(const std::vector<Vehicle>& vehicles, double s, int lane) const {
   const int* members = members_.data() + static_cast<std::ptrdiff_t>(lane) * capacity_;
   int low = 0;

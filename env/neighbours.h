@@ -40,6 +40,11 @@ class LaneIndex {
   // ties), rear = largest s_v < s (an earlier one wins ties).
   Neighbours Find(const std::vector<Vehicle>& vehicles, int self, int lane) const;
 
+  // Whether this index answers every query as `rebuilt`, built anew for the same vehicles, does:
+  // the same rows and own positions, and a tie flag wherever `rebuilt` has one (a flag left from
+  // an earlier tie only sends Find the careful way). The debug builds' check of a kept index.
+  bool HoldsRowsOf(const LaneIndex& rebuilt) const;
+
   // Find(vehicles, self, vehicles[self].lane), read off the row where Build saw the vehicle on
   // its own lane (like every query, valid while positions and lanes are those Build saw; acting
   // changes neither).

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 
+#include "env/dcheck.h"
 #include "env/math_util.h"
 
 namespace fullcycle::env {
@@ -34,11 +35,30 @@ class Heading {
   // Sets the angle; the cosine and sine are recomputed unless it compares equal to the old one
   // (a zero of the other sign included: they are then an equal angle's).
   void Set(double angle) {
-    if (angle != angle_) SinCos(angle, sin_, cos_);
+    const double before = angle_;
     angle_ = angle;
+    if (angle_ != before) SinCos(angle_, sin_, cos_);
+    FULLCYCLE_DCHECK(CacheMatches());
+  }
+
+  // Adds a signed zero (the aligned step's turn): the angle keeps its value, only a zero angle's
+  // sign may change, and the cosine and sine stay.
+  void AddSignedZero(double zero) {
+    FULLCYCLE_DCHECK(zero == 0.0);
+    angle_ += zero;
+  }
+
+  // Whether the cosine and sine equal SinCos's for the angle (the debug builds' check).
+  bool CacheMatches() const {
+    double sin_now = 0.0;
+    double cos_now = 0.0;
+    SinCos(angle_, sin_now, cos_now);
+    return EqualOrBothNan(cos_, cos_now) && EqualOrBothNan(sin_, sin_now);
   }
 
  private:
+  friend struct testing::DcheckAccess;
+
   double angle_ = 0.0;
   double cos_ = 1.0;
   double sin_ = 0.0;

@@ -12,3 +12,9 @@ fullcycle_add_test(certified_pow_test certified_pow_test.cc LIBS fullcycle_env q
 fullcycle_exact_math(certified_pow_test)
 fullcycle_add_test(dynamics_test dynamics_test.cc LIBS fullcycle_env)
 fullcycle_exact_math(dynamics_test)
+# Its own main, which skips (exit 77) where the debug checks are compiled out (all but Debug).
+add_executable(dcheck_test dcheck_test.cc)
+target_link_libraries(dcheck_test PRIVATE Catch2::Catch2 fullcycle_env)
+fullcycle_set_warnings(dcheck_test)
+add_test(NAME dcheck_test COMMAND dcheck_test)
+set_tests_properties(dcheck_test PROPERTIES SKIP_RETURN_CODE 77)
