@@ -28,7 +28,15 @@
 // All of it assumes round-to-nearest, the default mode, which nothing in this project changes.
 #include "env/certified_pow.h"
 
+// The vector kernels need GCC on x86-64 (its target regions, vector types and intrinsics). Any
+// other toolchain, or FULLCYCLE_FORCE_PORTABLE, builds only the `none` path (glibc's pow).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(FULLCYCLE_FORCE_PORTABLE)
+#define FULLCYCLE_POW_KERNELS 1
 #include <immintrin.h>
+#else
+#define FULLCYCLE_POW_KERNELS 0
+#endif
 
 #include <bit>
 #include <cmath>
@@ -70,6 +78,8 @@ namespace {
 using detail::PowTables;
 
 constexpr double kUndecided = std::numeric_limits<double>::quiet_NaN();
+
+#if FULLCYCLE_POW_KERNELS
 constexpr std::uint64_t kMantissaBits = (std::uint64_t{1} << 52) - 1;
 constexpr std::uint64_t kExponentBits = std::uint64_t{0x7ff} << 52;
 
@@ -133,15 +143,21 @@ inline Vec Lookup(const double* table, Bits j) {
 }  // namespace avx2
 #pragma GCC pop_options
 #undef FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
+#endif  // FULLCYCLE_POW_KERNELS
 
-// CertifiedPowSize rounds to whole vectors of the widest path, which every path's width divides.
-constexpr int kLanes = avx512::kWidth;
-static_assert(kLanes % avx2::kWidth == 0);
+// CertifiedPowSize rounds to whole vectors of the widest kernel (AVX-512's 8 doubles, which
+// every kernel's width divides), in every build: the same sizes with or without the kernels.
+constexpr int kLanes = 8;
+#if FULLCYCLE_POW_KERNELS
+static_assert(kLanes == avx512::kWidth && kLanes % avx2::kWidth == 0);
+#endif
 
 PowPath Checked(PowPath path) {
   if (!PowPathAvailable(path)) {
-    throw std::invalid_argument(std::string("CertifiedPow: this CPU lacks the instructions of ") +
-                                PowPathName(path));
+    throw std::invalid_argument(
+        std::string("CertifiedPow: ") + PowPathName(path) +
+        (FULLCYCLE_POW_KERNELS ? ": this CPU lacks its instructions"
+                               : ": not in this build (the kernels are built by GCC for x86-64)"));
   }
   return path;
 }
@@ -184,10 +200,16 @@ PowPath AutoPowPath() {
 
 bool PowPathAvailable(PowPath path) {
   switch (path) {
+#if FULLCYCLE_POW_KERNELS
     case PowPath::kAvx512:
       return __builtin_cpu_supports("x86-64-v4");
     case PowPath::kAvx2:
       return __builtin_cpu_supports("x86-64-v3");
+#else
+    case PowPath::kAvx512:
+    case PowPath::kAvx2:
+      return false;
+#endif
     case PowPath::kAuto:
     case PowPath::kNone:
       return true;
@@ -197,14 +219,21 @@ bool PowPathAvailable(PowPath path) {
 
 int CertifiedPowSize(int n) { return (n + kLanes - 1) / kLanes * kLanes; }
 
-void CertifiedPow(const double* x, const double* y, double* out, int n, PowPath path) {
+// (x and y are read by the kernels only.)
+void CertifiedPow([[maybe_unused]] const double* x, [[maybe_unused]] const double* y, double* out,
+                  int n, PowPath path) {
   switch (Resolve(path)) {
+#if FULLCYCLE_POW_KERNELS
     case PowPath::kAvx512:
       avx512::Kernel(x, y, out, CertifiedPowSize(n));
       return;
     case PowPath::kAvx2:
       avx2::Kernel(x, y, out, CertifiedPowSize(n));
       return;
+#else
+    case PowPath::kAvx512:  // unavailable: Resolve threw
+    case PowPath::kAvx2:
+#endif
     case PowPath::kAuto:
     case PowPath::kNone:
       break;
@@ -214,12 +243,17 @@ void CertifiedPow(const double* x, const double* y, double* out, int n, PowPath 
 
 void CertifiedSquares(const double* x, double* out, int n, PowPath path) {
   switch (Resolve(path)) {
+#if FULLCYCLE_POW_KERNELS
     case PowPath::kAvx512:
       avx512::SquareKernel(x, out, CertifiedPowSize(n));
       return;
     case PowPath::kAvx2:
       avx2::SquareKernel(x, out, CertifiedPowSize(n));
       return;
+#else
+    case PowPath::kAvx512:  // unavailable: Resolve threw
+    case PowPath::kAvx2:
+#endif
     case PowPath::kAuto:
     case PowPath::kNone:
       break;

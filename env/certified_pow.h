@@ -17,7 +17,8 @@ enum class PowPath {
   kNone,    // no kernel: every element undecided
 };
 
-// Whether this CPU has the instructions of `path` (kAuto and kNone: always).
+// Whether this CPU has the instructions of `path` (kAuto and kNone: always). Builds other than
+// GCC's for x86-64 have no kernels: there only kAuto and kNone are available.
 bool PowPathAvailable(PowPath path);
 
 // "auto", "avx512", "avx2" or "none".
