@@ -24,14 +24,11 @@ function(fullcycle_env_library target)
   fullcycle_set_warnings(${target})
   fullcycle_exact_math(${target})
   # One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
-  # kinematic step -> lane search), and inlining across them is worth about 3% of its time.
+  # kinematic step -> lane search) and gains from inlining across them (docs/speed.md).
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  # Link-time optimisation of the model in Release builds: about 2.4% more simulator steps/s
-  # (fullcycle-bench sim, median of interleaved runs; bit-identical results). The objects hold
-  # GCC's intermediate code, so whatever links the library optimises it at link time; told
-  # -flto on that link too, GCC's link-time step gives faster code than when its driver starts
-  # that step on its own (measured on the paper road, bit-identical results: +2.5% steps/s for a
-  # throwaway driver linking only the model, +0.4% for fullcycle-bench; 14 interleaved runs).
+  # Link-time optimisation in Release builds (same bits, faster: docs/speed.md). The objects hold
+  # GCC's intermediate code, so whatever links the library optimises it; told -flto on that link
+  # too, GCC gives faster code than when its driver starts the link-time step on its own.
   if(FULLCYCLE_ENV_IPO)
     set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
     target_link_options(${target} INTERFACE $<$<CONFIG:Release>:-flto=auto>)

@@ -1,31 +1,7 @@
-// Certified vector pow: see certified_pow.h. The kernel evaluates x^y = exp(y log x) in
-// double-double arithmetic (FMA products, exact two-sums, 16-entry tables) on 8 (AVX-512) or 4
-// (AVX2) arguments at a time, and decides from that estimate which double glibc's pow returns.
-//
-// Accuracy of the estimate D (for 2^-8 <= x <= 2^8, 1 <= y <= 8, so |y ln x| <= 44.4):
-// - log x = e ln2 - log c + log1p(r) with r = m c - 1 exact, |r| <= 1/33. The table's log c is
-//   within 2^-64 (certified_pow_test checks every entry against quad precision), the series'
-//   truncation after r^12 below 2^-69, the rounding of its evaluation and of the low-part sum
-//   below 2^-66: log x within 2^-63.4 absolute, so y log x within 2^-60.4 (y <= 8).
-// - exp: y log x = k ln2 / 16 + r' with |r'| <= ln2 / 32 + 2^-13.5 (k rounds z_hi alone), the
-//   reduction z_hi - k hi exact (fma, see below), the roundings of z_lo and z_lo - k lo below
-//   2^-66; exp(r') by its series to r'^8 (truncation below 2^-68) within 2^-62.9; the table's
-//   2^(j/16) within 2^-64; the final product's roundings within 2^-62.4.
-// Together |D - x^y| <= 2^-59.8 x^y, at most 0.01 ULP of the result.
-//
-// glibc's pow (sysdeps/ieee754/dbl-64/e_pow.c) documents its error as ulperr_exp + |y ln x|
-// relerr_log 2^53 ULP with ulperr_exp <= 0.511 ULP and relerr_log <= 1.5 2^-68 (the bounds
-// without FMA, the larger ones): within 0.513 ULP here, and within 0.5112 ULP where |y ln x|
-// <= 4.01, which holds where |z_hi| <= 4 (z_hi, the estimate of y log x below, is within 1e-4
-// of it; IDM's powers are there for speed ratios v / v0 above 0.41). Let c be the double
-// nearest D. When c is no power of two (so both its neighbours are one ULP away) and
-// |D - c| <= 0.46 ULP (0.47 ULP where |z_hi| <= 4), x^y is within 0.47 (0.479) ULP of c and
-// every other double is over 0.53 (0.521) ULP from x^y, more than glibc's error (by at least
-// 0.0098 ULP: glibc states its bounds as estimates): glibc returns c. About 92% of arguments
-// pass (94% where |z_hi| <= 4); the others (and every argument outside the ranges above) are
-// left NaN, for std::pow itself.
-//
-// All of it assumes round-to-nearest, the default mode, which nothing in this project changes.
+// Certified vector pow (see certified_pow.h): x^y = exp(y log x) in double-double arithmetic on
+// 8 (AVX-512) or 4 (AVX2) arguments at a time, within 0.01 ULP, which decides glibc's result
+// where it lies close enough to a double (docs/simulator.md, "Why the shortcuts are exact": The
+// certified pow kernel).
 #include "env/certified_pow.h"
 
 // The vector kernels need GCC on x86-64 (its target regions, vector types and intrinsics). Any
@@ -56,8 +32,8 @@ const PowTables& GetPowTables() {
   static const PowTables tables = [] {
     PowTables t{};
     for (int j = 0; j < PowTables::kSize; ++j) {
-      // c near 1 / m for the mantissas m in [1 + j/16, 1 + (j+1)/16): r = m c - 1 stays within
-      // 1/33. long double log and exp2 give them within 2^-64 (the test checks each entry).
+      // c near 1 / m for the mantissas m in [1 + j/16, 1 + (j+1)/16), so |m c - 1| <= 1/33;
+      // long double log and exp2 give the entries within 2^-64 (the test checks each).
       t.inv_c[j] = 32.0 / (33 + 2 * j);
       const long double log_inv_c = -std::log(static_cast<long double>(t.inv_c[j]));
       t.log_inv_c_hi[j] = static_cast<double>(log_inv_c);
@@ -92,11 +68,10 @@ constexpr int kExpTerms = 7;
 constexpr double kExpSeries[kExpTerms] = {1.0 / 40320, 1.0 / 5040, 1.0 / 720, 1.0 / 120,
                                           1.0 / 24,    1.0 / 6,    1.0 / 2};
 
-// The kernel, once per instruction set: certified_pow_kernel.inc over each set's vectors. The
-// table lookups are where the two differ: AVX-512 holds a 16-entry table in two registers and
-// permutes (vpermt2pd); AVX2 loads the 4 entries one by one. Nothing with external linkage may
-// be defined inside these regions (no header first included there either): an inline function
-// emitted there would carry AVX code, and the linker could pick that copy for every caller.
+// The kernel, once per instruction set: certified_pow_kernel.inc over each set's vectors (they
+// differ in the table lookups: a permute on AVX-512, four loads on AVX2). Nothing with external
+// linkage may be defined in these regions, no header first included there either: an inline
+// function emitted there would carry AVX code, which the linker could pick for every caller.
 #define FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512bw,avx2,fma")

@@ -1,6 +1,6 @@
 // glibc's pow for a batch of arguments without calling it: a vectorised double-double
-// evaluation certifies, for most arguments, which double glibc's pow returns. IDM's free-road
-// term (v / v0)^delta is one pow per vehicle and frame, all known before any vehicle acts.
+// evaluation certifies, for most arguments, which double glibc's pow returns (IDM's free-road
+// terms (v / v0)^delta, one per vehicle and frame, all known before any vehicle acts).
 #pragma once
 
 #include <cmath>
@@ -33,9 +33,9 @@ PowPath AutoPowPath();
 // The elements CertifiedPow reads and writes for n arguments: n rounded up to whole vectors.
 int CertifiedPowSize(int n);
 
-// out[i] = std::pow(x[i], y[i]), bit for bit, where the kernel decides it (about 92% of the
-// arguments with 2^-8 <= x <= 2^8 and 1 <= y <= 8, 94% of those with |y ln x| <= 4 like IDM's,
-// and x == 1 with y no NaN), NaN where it does not: finish with PowFromCertified. x, y and out hold
+// out[i] = std::pow(x[i], y[i]), bit for bit, where the kernel decides it (most arguments with
+// 2^-8 <= x <= 2^8 and 1 <= y <= 8, and x == 1 with y no NaN), NaN where it does not (every
+// argument on the none path): finish with PowFromCertified. x, y and out hold
 // CertifiedPowSize(n) elements; those past n are read (any value) and out's overwritten. out may
 // not overlap x or y. Throws std::invalid_argument for a path the CPU does not have.
 void CertifiedPow(const double* x, const double* y, double* out, int n,
@@ -47,8 +47,8 @@ inline double PowFromCertified(double certified, double x, double y) {
   return std::isnan(certified) ? Pow(x, y) : certified;
 }
 
-// out[i] = std::pow(x[i], 2.0), bit for bit, where Pow2's test decides it (about 96% of the
-// arguments with 2^-20 <= |x| < 2^20), NaN where it does not: finish with SquareFromCertified.
+// out[i] = std::pow(x[i], 2.0), bit for bit, where Pow2's test decides it (most arguments with
+// 2^-20 <= |x| < 2^20), NaN where it does not: finish with SquareFromCertified.
 // The kernels apply Pow2's test to a vector at a time; the path without one calls Pow2 (which
 // decides every element). Sizes and paths as for CertifiedPow.
 void CertifiedSquares(const double* x, double* out, int n, PowPath path = PowPath::kAuto);

@@ -6,7 +6,7 @@
 //   Lookup(table, j)   table[j] lane by lane, for a 16-entry table and j in 0..15.
 // Kernel(x, y, out, n) sets out[i] to glibc's pow(x[i], y[i]) or, where the estimate does not
 // decide it, NaN; n is a multiple of kWidth. Every lane runs the same operations (selects, no
-// branches). The error analysis at the top of certified_pow.cc is about these operations.
+// branches). Its error analysis: docs/simulator.md, "Why the shortcuts are exact".
 // It includes nothing and defines only what has internal linkage (it sits in an anonymous
 // namespace): see the regions in certified_pow.cc.
 #ifndef FULLCYCLE_CERTIFIED_POW_KERNEL_REGION
@@ -64,8 +64,7 @@ void Kernel(const double* x, const double* y, double* out, int n) {
     // z = y log x = z_hi + z_lo.
     const Vec z_hi = yi * s3;
     const Vec z_lo = Fma(yi, s3, -z_hi) + yi * log_lo;
-    // z = k ln2/16 + r', k rounded to nearest. z_hi - k hi is exact: for k != 0, |z_hi| >= 2^-6
-    // is a multiple of 2^-58, k hi of 2^-57, and the difference is below 2^-5.
+    // z = k ln2/16 + r', k rounded to nearest; z_hi - k hi is exact (see the error analysis).
     const Vec k_shifted = z_hi * kInvStep + kRoundShift;
     const Vec kd = k_shifted - kRoundShift;
     const Ints k = (Ints)((Bits)k_shifted - std::bit_cast<std::uint64_t>(kRoundShift));

@@ -14,8 +14,7 @@ namespace {
 
 static_assert(Road::kStraight, "the x sweep and the road-aligned pair skip: lanes along +x");
 
-// The speeds up to which each skip of the polygon test is exact (AlignedAndApart,
-// SeparatedOnAnEdgeNormal); faster pairs take the polygon test.
+// The speeds up to which each skip of the polygon test is exact; faster pairs take the test.
 constexpr double kAlignedSkipMaxSpeed = 50.0;      // [m/s]
 constexpr double kSeparatedSkipMaxSpeed = 1000.0;  // [m/s]
 
@@ -122,15 +121,9 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
   return !(Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt);
 }
 
-// Whether two vehicles are aligned with the road to within 1e-9 rad (cos 1, |sin| <= 1e-9; with
-// heading and steering decaying after a lane change, most vehicles are, if not exactly) and
-// their centres more than a vehicle width plus 1e-6 apart laterally. Along the normal of a's
-// long edge, (-sin, cos), the centres are then at least |dy| - |dx| 1e-9 apart, the half-widths
-// of the two rectangles add up to at most 2 + 5e-9, and the relative displacement of a frame
-// moves them by at most (|dv_x| + |dv_y|) dt 1e-9. With speeds up to 50 m/s, dt <= 1 s and the
-// pair within the broad phase's reach (|dx| < 56 m), all of that and the rounding stay far below
-// the 1e-6 margin: that normal separates the rectangles before and after the displacement, and
-// are_polygons_intersecting returns "neither intersecting nor will intersect".
+// Whether two vehicles are aligned with the road to within 1e-9 rad and more than a width plus
+// 1e-6 m apart laterally: then the polygon test finds no contact (docs/simulator.md, "Why the
+// shortcuts are exact": Collision skips).
 bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
   constexpr double kAligned = 1e-9;  // [rad]
   return a.heading.cos() == 1.0 && std::fabs(a.heading.sin()) <= kAligned &&
@@ -154,18 +147,9 @@ double GapAlong(const Vehicle& a, const Vehicle& b, double a_half, double nx, do
   return centres - a_half - b_half - travel;
 }
 
-// Whether one of the four edge normals are_polygons_intersecting tests (each rectangle's heading
-// and its normal, either sign) separates the rectangles both where they are and after the frame's
-// relative displacement, by more than 1e-6 m: on that axis both of its distances are positive, so
-// it returns "neither intersecting nor will intersect" there at the latest (once both are false it
-// returns, whatever the order of the axes). For rectangles within 1e6 m of the origin, speeds up
-// to 1e3 m/s and dt <= 1 s, the difference between its arithmetic and this one stays far below
-// the margin: its edge normals come from rounded corners (their directions within about
-// 2 ulp(1e6) / W = 1.2e-10 rad of these, which over the broad phase's reach, at most 1,006 m
-// between the centres, is 1.2e-7 m), its projections are rounded within 4 ulp(1e6) = 5e-10 m each,
-// and cos^2 + sin^2 of a heading is 1 within 1e-15 (they are glibc's cosine and sine of the angle:
-// only Heading::Set writes them, and a heading starts with 1 and 0), so the axes here are unit ones
-// within 1e-15 too.
+// Whether one of the four edge normals the polygon test uses separates the rectangles by more
+// than 1e-6 m, before and after the frame's displacement: then it finds no contact either
+// (docs/simulator.md, "Why the shortcuts are exact": Collision skips).
 bool SeparatedOnAnEdgeNormal(const Vehicle& a, const Vehicle& b, double dt) {
   constexpr double kMargin = 1e-6;        // [m]
   constexpr double kMaxCoordinate = 1e6;  // [m]

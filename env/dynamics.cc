@@ -23,10 +23,8 @@ bool NearCentre(double y, int lane) {
   return lateral > -1.0 && lateral < 1.0;
 }
 
-// The closest lane after a step, where it may have changed. Within 1 m of its lane's centre
-// (e.g. settling after a lane change) and within the lanes' span, the lane's |r| is below 1 and
-// every other lane's above 3, and the rest of distance_with_heading (the angle term, at most pi
-// for a finite heading) is the same for every lane: the lane is still the closest. Returns
+// The closest lane after a step, where it may have changed: kept, without a search, within 1 m of
+// its centre and the lanes' span (docs/simulator.md, "Why the shortcuts are exact": Lanes). Returns
 // whether it was kept so.
 bool UpdateLane(Vehicle& vehicle, const Road& road) {
   const bool near_centre = NearCentre(vehicle.y, vehicle.lane) &&
@@ -35,19 +33,16 @@ bool UpdateLane(Vehicle& vehicle, const Road& road) {
   return near_centre;
 }
 
-// KinematicStep's general step below for an aligned vehicle (heading and steering signed zeros,
-// most vehicles), no impact pending and a finite speed, with its libm values written out: tan,
-// atan and sin return the zero, cos 1, and 0.5 * +-0 is +-0. Every operation on the vehicle's
-// fields is the general step's, in its order. The products with zeros are zeros, so y and the
-// heading compare equal to before (its cosine and sine stay), and the lane can only change where
-// the general step would search for it.
+// KinematicStep's general step for a vehicle with heading and steering signed zeros, no impact
+// pending and a finite speed, its libm values written out (docs/simulator.md, "Why the shortcuts
+// are exact": The aligned step).
 bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
   const double x_before = vehicle.x;
   const double beta = 0.5 * vehicle.steering;
   const double course = vehicle.heading.angle() + beta;
   vehicle.x += (vehicle.speed * 1.0) * dt;
   vehicle.y += (vehicle.speed * course) * dt;
-  // (speed * beta) / L/2 is a signed zero (beta is), which * (1 / L/2) gives as well.
+  // (speed * beta) / (L/2) is a signed zero, as is (speed * beta) * (1 / (L/2)).
   vehicle.heading.AddSignedZero(((vehicle.speed * beta) * (1 / kHalfLength)) * dt);
   vehicle.speed += vehicle.acceleration * dt;
   const bool same_lane_rows =
@@ -141,13 +136,11 @@ bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
   const double heading_before = vehicle.heading.angle();
   vehicle.heading.Set(heading_before + ((vehicle.speed * Sin(beta)) / kHalfLength) * dt);
   vehicle.speed += vehicle.acceleration * dt;
-  // With y and the heading unchanged and x within the lane span before and after, every lane
-  // distance is the same as before the step, so is their argmin.
+  // Unchanged distances, unchanged argmin (Lanes).
   const bool same_distances = vehicle.y == y_before && vehicle.heading.angle() == heading_before &&
                               WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
   if (lane_is_current && same_distances) return true;
-  // Near the centre of the same lane before and after, within the span: in its own lane's row
-  // only, both times (LaneIndex::Build).
+  // Near the same lane's centre before and after, within the span: in its own lane's row only.
   const bool near_before = NearCentre(y_before, vehicle.lane) && WithinLaneSpan(x_before);
   return UpdateLane(vehicle, road) && near_before;
 }

@@ -170,9 +170,8 @@ void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   if (!caches_.lane_index_current) {
     caches_.lane_index.Build(vehicles, caches_.x_order, road_.lanes_count);
   }
-  // The ego acts first in road order, but no traffic decision reads what the ego's control
-  // writes (its steering and acceleration) and the ego's control reads nothing traffic decides:
-  // it runs last, next to the ego's step (measured about 1% faster).
+  // The ego acts first in road order, but no traffic decision reads what its control writes
+  // (steering, acceleration), nor does its control read what traffic decides: it runs last.
   const double dt = 1.0 / config_.simulation_frequency;
   ActTraffic(vehicles, road_, caches_.lane_index, dt, traffic_);
   // The road's one ego is its first vehicle (SpawnVehicles puts it there, RemoveVehicle keeps it).

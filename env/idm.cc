@@ -61,13 +61,9 @@ double IdmFreeAcceleration(const Vehicle& ego, double delta, double speed_limit)
   return acceleration;
 }
 
-// Bounds lo <= pow(x, delta) <= hi on glibc's result without calling it: x^delta lies between
-// the integer powers x^floor(delta) and x^ceil(delta) (x^y is monotonic in y). These come from
-// at most 9 rounded products (square-and-multiply over the 4 bits of floor(delta) < 16, then
-// one more factor x), so within 9 2^-53 of the powers, and glibc's pow is within 1 ULP of
-// x^delta: all far inside the 1e-12 margin. False (no bounds) outside the ranges where that
-// holds without under/overflow. (A fixed 4-step loop: a trip count that varied with delta
-// would mispredict, these calls come in random order.)
+// Bounds lo <= pow(x, delta) <= hi on glibc's result, from the integer powers around delta and
+// a 1e-12 margin; false (no bounds) outside the ranges where they hold (docs/simulator.md, "Why the
+// shortcuts are exact": MOBIL's power bounds).
 bool PowBounds(double x, double delta, double& lo, double& hi) {
   if (!(x >= 0x1p-16 && x <= 0x1p16 && delta >= 1.0 && delta < 16.0)) return false;
   const int exponent = static_cast<int>(delta);  // floor, delta > 0
@@ -147,8 +143,7 @@ bool IdmAccelerationBelow(const Vehicle& ego, const Vehicle& front, double delta
   double pow_lo = 0.0;
   double pow_hi = 0.0;
   if (x != 1.0 && PowBounds(x, delta, pow_lo, pow_hi)) {
-    // The acceleration FreeTerm(p) - interaction is evaluated with rounded operations, each
-    // monotonic in p, so p's bounds bound it.
+    // FreeTerm(p) - interaction is monotonic in p, rounding included: p's bounds bound it.
     if (FreeTerm(pow_lo) - interaction < threshold) return true;
     if (!(FreeTerm(pow_hi) - interaction < threshold)) return false;
   }
@@ -192,8 +187,7 @@ void ActTraffic(std::vector<Vehicle>& vehicles, const Road& road, const LaneInde
                 TrafficScratch& scratch) {
   // Two batches first (acting changes no position, speed, heading, lane, target speed or
   // exponent): the free-road terms' powers, and the squares of the IDM ratios d* / d behind each
-  // vehicle's front vehicle on its own lane (Pow2's test applied to vectors: inline, it cost about
-  // 8% of the paper road's time, half of that in a late mispredicted branch where it fails).
+  // vehicle's own-lane front vehicle (Pow2's test on vectors, without its late branch).
   const std::size_t count = vehicles.size();
   const auto size = static_cast<std::size_t>(CertifiedPowSize(static_cast<int>(count)));
   constexpr double kUnusedRatio = 1.5;  // no front, or not acting: decided (2.25), not read

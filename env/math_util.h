@@ -56,13 +56,8 @@ inline double WrapToPi(double x) {
   return PyMod(shifted, 2.0 * kPi) - kPi;
 }
 
-// Below these magnitudes x (cos: 1) is the correctly rounded value, and glibc returns it (its
-// small-argument paths start there or above; math_util_test checks them). The distance to the
-// neighbouring double on the side of the error is at least |x| 2^-53, so x is the rounding
-// while the error is below |x| 2^-54: asin x differs from x by under |x|^3 / 6 < |x| 2^-52 / 6
-// for |x| < 2^-26, sin x, tan x and atan x by under |x|^3 / 3 < |x| 2^-54 / 3 for |x| < 2^-27.
-// And 1 - cos x < x^2 / 2 < 2^-55 is below half the gap under 1 (2^-54). (sin and cos share a
-// bound, which SinCos tests once.)
+// Below these magnitudes glibc returns x (cos: 1), the correctly rounded value (docs/simulator.md,
+// "Why the shortcuts are exact": Tiny angles).
 inline constexpr double kTinyAsin = 0x1p-26;
 inline constexpr double kTinyAngle = 0x1p-27;
 
@@ -97,28 +92,12 @@ inline double CallLibm(LibmFunction function, double x, double y = 0.0) {
   return x;
 }
 
-// Small arguments, 2^-27 (asin: 2^-26) <= |x| < 2^-10. There glibc evaluates sin, tan, atan and
-// asin as x + t and cos as 1 + t, t from a fixed polynomial in double precision (sin: its Taylor
-// terms to x^11 for |x| < 0.126; tan for |x| <= 0.0608, atan for |x| < 1/16, asin for |x| < 1/8;
-// cos: 1 - x^2 (1/2 - ...) from its table's entry for 0, which serves |x| < 2^-8), and rounds the
-// sum once (glibc 2.36 source; below about 2^-26 its sin, tan and atan return x, which the sum
-// then rounds to as well). Such a t is within a few units in its last place of the exact sin x - x
-// (etc.), about 2^-51 |t| (asin's 1.1 2^-46: its leading coefficient is a fitted one, not 1/6; an
-// independent review re-derived these bounds from glibc's formulas). Here t comes from the Taylor
-// series to x^5 (cos: x^4), rounded within 2^-51 |t| and truncated within 3/7 x^4 |t| < 0.43
-// 2^-40 |t| (atan's first omitted term, x^7 / 7, against its x^3 / 3; asin: 0.27 2^-40, tan: 0.17
-// 2^-40, sin and cos below 2^-48): one term fewer than to x^7, to shorten the chain of dependent
-// operations, as the 2^-40 margin allows (ours and glibc's errors add up to under 0.45 of it).
-// Where base + t (1 - 2^-40) and base + t (1 + 2^-40) round to the same double, so does every
-// sum in between, as rounding is monotonic: ours, the exact one and glibc's (CertainSum). About 1
-// in 10,000 calls over this range fail that test (sin and asin; tan and atan 2) and go to glibc.
-// (glibc's documented maximum errors, 0.501 to 0.513 ULP, do not give this bound by themselves:
-// it is the structure of its evaluation.) math_util_test compares 4.5 million of them with glibc.
+// From the tiny magnitudes up to this one glibc computes x + t (cos: 1 + t), t from a polynomial,
+// rounded once; a short series for t gives the same double wherever CertainSum certifies it
+// (docs/simulator.md, "Why the shortcuts are exact": Small angles).
 inline constexpr double kSmallAngle = 0x1p-10;
 
-// base + t rounded, into `sum`; whether it is the double glibc's base + t rounds to (above).
-// t (1 -+ 2^-40) rounded lie strictly on either side of t (their roundings are 2^-53 relative)
-// and beyond the other two t's. Where the sum is a power of two, the test needs no special case.
+// base + t rounded, into `sum`; whether glibc's base + t certainly rounds to it (Small angles).
 [[gnu::always_inline]] inline bool CertainSum(double base, double t, double& sum) {
   constexpr double kWiden = 0x1p-40;
   const double low = base + t * (1 - kWiden);
@@ -222,9 +201,9 @@ inline void SinCos(double x, double& sin_x, double& cos_x) {
 
 namespace detail {
 
-// Pow2's test (and CertifiedSquares' vector one, which applies it lane by lane): x * x is
-// glibc's pow(x, 2.0) where its biased exponent is within these bounds (p in [2^-40, 2^41)), its
-// stored significand bits are not all zero (no power of two), and SquareNearRounding holds.
+// Pow2's test (CertifiedSquares applies it lane by lane): x * x is glibc's pow(x, 2.0) where its
+// biased exponent is within these bounds (p in [2^-40, 2^41)), it is no power of two and
+// SquareNearRounding holds.
 inline constexpr std::uint64_t kSquareMinExponent = 1023 - 40;
 inline constexpr std::uint64_t kSquareMaxExponent = 1023 + 40;
 inline constexpr std::uint64_t kSignificandBits = (std::uint64_t{1} << 52) - 1;
@@ -234,11 +213,8 @@ inline constexpr std::uint64_t kSquareBelow = 0x7ae147ae147ae000;  // <= 0.48 2^
 inline constexpr std::uint64_t kSquareAbove = 0x851eb851eb852000;  // >= 0.52 2^64
 
 // Whether the exact square of x lies within 0.48 ULP of p = x * x, for p in [2^-40, 2^41) and no
-// power of two (where the ULP changes), from integer arithmetic alone. x's 53-bit significand m
-// squared is an integer of 106 bits (m >= 2^52.5) or 105, and p keeps its top 53 bits, rounded
-// (without carrying into the next binade: p is no power of two). The 53 or 52 dropped bits are
-// the low bits of m * m (wrapping), and as a fraction f of p's ULP they put the exact square
-// f ULP above the double below it and 1 - f below the one above, one of which is p.
+// power of two, from the low bits of the significand's integer square (docs/simulator.md, "Why the
+// shortcuts are exact": glibc's pow(x, 2)).
 inline bool SquareNearRounding(double x) {
   const std::uint64_t m =
       (std::bit_cast<std::uint64_t>(x) & kSignificandBits) | (kSignificandBits + 1);
@@ -248,13 +224,9 @@ inline bool SquareNearRounding(double x) {
 
 }  // namespace detail
 
-// glibc's pow(x, 2.0), bit for bit, mostly without calling it. x * x is the correctly rounded
-// square. glibc's pow is within ulperr_exp + |y ln x| relerr_log 2^53 ULP of the exact value
-// (its e_pow.c error analysis: ulperr_exp <= 0.511, relerr_log <= 1.5 2^-68, without FMA), so
-// for 2^-20 <= |x| < 2^20.5 (|2 ln x| < 28.4) within 0.5123 ULP. Where the exact square lies
-// within 0.48 ULP of x * x (and x * x is no power of two, where the ULP changes), every other
-// double is over 0.52 ULP away and pow cannot return anything but x * x. Elsewhere (about one
-// square in 25) pow itself is called. No FMA instruction is needed to tell (SquareNearRounding).
+// glibc's pow(x, 2.0), bit for bit: x * x where the exact square is within 0.48 ULP of it (then
+// glibc's pow, within 0.5123 ULP, has no other double to return), else the call itself
+// (docs/simulator.md, "Why the shortcuts are exact": glibc's pow(x, 2)).
 inline double Pow2(double x) {
   const double p = x * x;
   const std::uint64_t bits = std::bit_cast<std::uint64_t>(p);
@@ -267,10 +239,9 @@ inline double Pow2(double x) {
   return CallLibm(LibmFunction::kPow, x, 2.0);
 }
 
-// std::pow(x, y), without the call for x == 1 and a y that is no NaN: C's Annex F (and glibc)
-// defines pow(+1, y) as 1 for every such y (and a quiet NaN y; glibc returns a quiet NaN for a
-// signalling one, so NaNs go to the call). IDM's (v / v0)^delta hits it whenever a vehicle drives
-// exactly at its target speed (traffic starts there and keeps it while nothing is ahead).
+// std::pow(x, y), without the call for x == 1 and a y that is no NaN (C's Annex F: pow(+1, y) is
+// 1; glibc turns a signalling NaN y into a NaN, so NaNs go to the call). IDM hits it for every
+// vehicle driving exactly at its target speed.
 inline double Pow(double x, double y) {
   return x == 1.0 && y == y ? 1.0 : CallLibm(LibmFunction::kPow, x, y);
 }

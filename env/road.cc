@@ -18,8 +18,8 @@ int StraightRoad::ClosestLane(double x, double y, double heading) const {
   };
   constexpr int kMaxLanesForShortcut = 100;
   if (beyond_end + before_start + angle < 1.0 && lanes_count <= kMaxLanesForShortcut) {
-    // The distances are then |r| plus less than 1 m with rounding errors far below a metre,
-    // so only the lanes whose centres bracket y can be the minimum.
+    // Then only the two lanes around y can be the minimum (docs/simulator.md, "Why the shortcuts
+    // are exact": Lanes).
     const auto [first, second] = BracketingLanes(y, lanes_count);
     return second != first && distance(second) < distance(first) ? second : first;
   }

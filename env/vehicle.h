@@ -20,11 +20,11 @@ enum class VehicleKind : std::uint8_t {
 inline constexpr double kVehicleLength = 5.0;                  // [m]
 inline constexpr double kVehicleWidth = 2.0;                   // [m]
 inline constexpr double kVehicleDiagonal = 5.385164807134504;  // [m] sqrt(5^2 + 2^2)
-inline constexpr double kMaxVehicleSpeed = 40.0;               // [m/s]
-inline constexpr double kMinVehicleSpeed = -40.0;              // [m/s]
+inline constexpr double kMaxVehicleSpeed = 40.0;               // [m/s] MAX_SPEED
+inline constexpr double kMinVehicleSpeed = -40.0;              // [m/s] MIN_SPEED
 
 // A heading [rad] (from +x towards +y, never wrapped) with its cosine and sine, which IDM, the
-// collision test and the observation read every frame: only Set writes them, so they stay in
+// collision test and the observation read every frame: only Set computes them, so they stay in
 // step (and a heading that does not change costs no libm call).
 class Heading {
  public:
@@ -65,8 +65,7 @@ class Heading {
 };
 
 // One vehicle. Fields the kind does not use keep their defaults. The doubles first, then the
-// ints and the flags: 128 bytes, aligned to two cache lines (measured +1.5% on each
-// fullcycle-bench case against the earlier order, 144 bytes and unaligned).
+// ints and the flags: 128 bytes, aligned to two cache lines.
 struct alignas(64) Vehicle {
   double x = 0.0;             // [m] longitudinal world position
   double y = 0.0;             // [m] lateral world position (grows towards higher lane ids)
