@@ -81,9 +81,9 @@ class HighwayEnv : public Env {
   bool LaneIndexMatches() const;
   Info MakeInfo(int action) const;
 
-  // What a frame computes and later frames reuse while it holds. SimulateFrame sets the flags;
-  // Invalidate() is the one place that drops them all (a reset, set_state, a change of the
-  // vehicle list).
+  // What a frame computes and later frames reuse while it holds. SimulateFrame (and Reset, for
+  // the lanes) sets the flags; Invalidate() is the one place that drops them: a reset, set_state
+  // and every change of the vehicle list call it.
   struct FrameCaches {
     // Every moving vehicle's lane is the closest lane of its position.
     bool lanes_current = false;
