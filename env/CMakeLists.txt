@@ -3,14 +3,19 @@ set(FULLCYCLE_ENV_SOURCES
   certified_pow.cc
   collision.cc
   config.cc
+  dcheck.cc
   dynamics.cc
   highway_env.cc
   idm.cc
   neighbours.cc
   numpy_rng.cc
   observation.cc
+  road.cc
   state_io.cc
 )
+# Its own object, outside the unity build: only the debug checks' failures (and tests) reach it,
+# so a Release link does not pull it in, and the model's translation unit is as without it.
+set_source_files_properties(dcheck.cc PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # fullcycle_env_library(<target>): the model's library; env_libm_trace adds the libm call hook.
 function(fullcycle_env_library target)
@@ -19,14 +24,11 @@ function(fullcycle_env_library target)
   fullcycle_set_warnings(${target})
   fullcycle_exact_math(${target})
   # One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
-  # kinematic step -> lane search), and inlining across them is worth about 3% of its time.
+  # kinematic step -> lane search) and gains from inlining across them (docs/speed.md).
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  # Link-time optimisation of the model in Release builds: about 2.4% more simulator steps/s
-  # (fullcycle-bench sim, median of interleaved runs; bit-identical results). The objects hold
-  # GCC's intermediate code, so whatever links the library optimises it at link time; told
-  # -flto on that link too, GCC's link-time step gives faster code than when its driver starts
-  # that step on its own (measured on the paper road, bit-identical results: +2.5% steps/s for a
-  # throwaway driver linking only the model, +0.4% for fullcycle-bench; 14 interleaved runs).
+  # Link-time optimisation in Release builds (same bits, faster: docs/speed.md). The objects hold
+  # GCC's intermediate code, so whatever links the library optimises it; told -flto on that link
+  # too, GCC gives faster code than when its driver starts the link-time step on its own.
   if(FULLCYCLE_ENV_IPO)
     set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
     target_link_options(${target} INTERFACE $<$<CONFIG:Release>:-flto=auto>)
@@ -40,8 +42,11 @@ if(NOT FULLCYCLE_ENV_IPO)
 endif()
 
 fullcycle_env_library(fullcycle_env)
+# Debug builds check the model's cached values against a recomputation (env/dcheck.h).
+target_compile_definitions(fullcycle_env PUBLIC $<$<CONFIG:Debug>:FULLCYCLE_DEBUG_CHECKS>)
 
 # The same model reporting every per-frame libm call to TraceLibm (env/math_util.h), for
-# fullcycle-libm-floor only: never link it together with fullcycle_env.
+# fullcycle-libm-floor only: never link it together with fullcycle_env. No debug checks there:
+# their recomputations would count as libm calls.
 fullcycle_env_library(fullcycle_env_libm_trace)
 target_compile_definitions(fullcycle_env_libm_trace PUBLIC FULLCYCLE_LIBM_TRACE)

@@ -7,9 +7,16 @@
 #include <limits>
 
 #include "env/math_util.h"
+#include "env/road.h"
 
 namespace fullcycle::env {
 namespace {
+
+static_assert(Road::kStraight, "the x sweep and the road-aligned pair skip: lanes along +x");
+
+// The speeds up to which each skip of the polygon test is exact; faster pairs take the test.
+constexpr double kAlignedSkipMaxSpeed = 50.0;      // [m/s]
+constexpr double kSeparatedSkipMaxSpeed = 1000.0;  // [m/s]
 
 struct Point {
   double x;
@@ -27,8 +34,8 @@ Rectangle Corners(const Vehicle& v) {
   constexpr double kHalfW = kVehicleWidth / 2;
   const Point local[4] = {
       {-kHalfL, -kHalfW}, {-kHalfL, kHalfW}, {kHalfL, kHalfW}, {kHalfL, -kHalfW}};
-  const double c = v.cos_h;
-  const double s = v.sin_h;
+  const double c = v.heading.cos();
+  const double s = v.heading.sin();
   Rectangle r{};
   for (int i = 0; i < 4; ++i) {
     // (rotation @ points).T + position, with rotation [[c, -s], [s, c]].
@@ -114,23 +121,16 @@ bool BroadPhase(const Vehicle& a, const Vehicle& b, double dt) {
   return !(Norm2(b.x - a.x, b.y - a.y) > (kVehicleDiagonal + kVehicleDiagonal) / 2 + a.speed * dt);
 }
 
-// Whether two vehicles are aligned with the road to within 1e-9 rad (cos 1, |sin| <= 1e-9; with
-// heading and steering decaying after a lane change, most vehicles are, if not exactly) and
-// their centres more than a vehicle width plus 1e-6 apart laterally. Along the normal of a's
-// long edge, (-sin, cos), the centres are then at least |dy| - |dx| 1e-9 apart, the half-widths
-// of the two rectangles add up to at most 2 + 5e-9, and the relative displacement of a frame
-// moves them by at most (|dv_x| + |dv_y|) dt 1e-9. With speeds up to 50 m/s, dt <= 1 s and the
-// pair within the broad phase's reach (|dx| < 56 m), all of that and the rounding stay far below
-// the 1e-6 margin: that normal separates the rectangles before and after the displacement, and
-// are_polygons_intersecting returns "neither intersecting nor will intersect".
+// Whether two vehicles are aligned with the road to within 1e-9 rad and more than a width plus
+// 1e-6 m apart laterally: then the polygon test finds no contact (docs/simulator.md, "Why the
+// shortcuts are exact": Collision skips).
 bool AlignedAndApart(const Vehicle& a, const Vehicle& b, double dt) {
-  constexpr double kAligned = 1e-9;   // [rad]
-  constexpr double kMaxSpeed = 50.0;  // [m/s]
-  return a.cos_h == 1.0 && std::fabs(a.sin_h) <= kAligned && b.cos_h == 1.0 &&
-         std::fabs(b.sin_h) <= kAligned && std::fabs(a.speed) <= kMaxSpeed &&
-         std::fabs(b.speed) <= kMaxSpeed && dt > 0.0 && dt <= 1.0 && std::isfinite(a.x) &&
-         std::isfinite(b.x) && std::isfinite(a.y) && std::isfinite(b.y) &&
-         std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
+  constexpr double kAligned = 1e-9;  // [rad]
+  return a.heading.cos() == 1.0 && std::fabs(a.heading.sin()) <= kAligned &&
+         b.heading.cos() == 1.0 && std::fabs(b.heading.sin()) <= kAligned &&
+         std::fabs(a.speed) <= kAlignedSkipMaxSpeed && std::fabs(b.speed) <= kAlignedSkipMaxSpeed &&
+         dt > 0.0 && dt <= 1.0 && std::isfinite(a.x) && std::isfinite(b.x) && std::isfinite(a.y) &&
+         std::isfinite(b.y) && std::fabs(a.y - b.y) > kVehicleWidth + 1e-6;
 }
 
 // The gap along the unit axis (nx, ny) between rectangle a (half-extent `a_half` along it) and
@@ -140,43 +140,33 @@ double GapAlong(const Vehicle& a, const Vehicle& b, double a_half, double nx, do
                 double dt) {
   constexpr double kHalfL = kVehicleLength / 2;
   constexpr double kHalfW = kVehicleWidth / 2;
-  const double b_half = kHalfL * std::fabs(b.cos_h * nx + b.sin_h * ny) +
-                        kHalfW * std::fabs(b.cos_h * ny - b.sin_h * nx);
+  const double b_half = kHalfL * std::fabs(b.heading.cos() * nx + b.heading.sin() * ny) +
+                        kHalfW * std::fabs(b.heading.cos() * ny - b.heading.sin() * nx);
   const double centres = std::fabs((b.x - a.x) * nx + (b.y - a.y) * ny);
   const double travel = std::fabs(((a.vx() - b.vx()) * nx + (a.vy() - b.vy()) * ny) * dt);
   return centres - a_half - b_half - travel;
 }
 
-// Whether one of the four edge normals are_polygons_intersecting tests (each rectangle's heading
-// and its normal, either sign) separates the rectangles both where they are and after the frame's
-// relative displacement, by more than 1e-6 m: on that axis both of its distances are positive, so
-// it returns "neither intersecting nor will intersect" there at the latest (once both are false it
-// returns, whatever the order of the axes). For rectangles within 1e6 m of the origin, speeds up
-// to 1e3 m/s and dt <= 1 s, the difference between its arithmetic and this one stays far below
-// the margin: its edge normals come from rounded corners (their directions within about
-// 2 ulp(1e6) / W = 1.2e-10 rad of these, which over the broad phase's reach, at most 1,006 m
-// between the centres, is 1.2e-7 m), its projections are rounded within 4 ulp(1e6) = 5e-10 m each,
-// and cos_h^2 + sin_h^2 is 1 within 1e-15 (they are glibc's cosine and sine of the heading: only
-// SinCos writes them, and a vehicle starts with 1 and 0), so the axes here are unit ones within
-// 1e-15 too.
+// Whether one of the four edge normals the polygon test uses separates the rectangles by more
+// than 1e-6 m, before and after the frame's displacement: then it finds no contact either
+// (docs/simulator.md, "Why the shortcuts are exact": Collision skips).
 bool SeparatedOnAnEdgeNormal(const Vehicle& a, const Vehicle& b, double dt) {
   constexpr double kMargin = 1e-6;        // [m]
   constexpr double kMaxCoordinate = 1e6;  // [m]
-  constexpr double kMaxSpeed = 1e3;       // [m/s]
   const bool within = std::fabs(a.x) <= kMaxCoordinate && std::fabs(a.y) <= kMaxCoordinate &&
                       std::fabs(b.x) <= kMaxCoordinate && std::fabs(b.y) <= kMaxCoordinate &&
-                      std::fabs(a.speed) <= kMaxSpeed && std::fabs(b.speed) <= kMaxSpeed &&
-                      dt > 0.0 && dt <= 1.0 && std::fabs(a.cos_h) <= 1.0 &&
-                      std::fabs(a.sin_h) <= 1.0 && std::fabs(b.cos_h) <= 1.0 &&
-                      std::fabs(b.sin_h) <= 1.0;
+                      std::fabs(a.speed) <= kSeparatedSkipMaxSpeed &&
+                      std::fabs(b.speed) <= kSeparatedSkipMaxSpeed && dt > 0.0 && dt <= 1.0 &&
+                      std::fabs(a.heading.cos()) <= 1.0 && std::fabs(a.heading.sin()) <= 1.0 &&
+                      std::fabs(b.heading.cos()) <= 1.0 && std::fabs(b.heading.sin()) <= 1.0;
   if (!within) return false;  // NaNs included
   constexpr double kHalfL = kVehicleLength / 2;
   constexpr double kHalfW = kVehicleWidth / 2;
   // Across a's heading first: side by side on neighbouring lanes, the usual pair.
-  return GapAlong(a, b, kHalfW, -a.sin_h, a.cos_h, dt) > kMargin ||
-         GapAlong(b, a, kHalfW, -b.sin_h, b.cos_h, dt) > kMargin ||
-         GapAlong(a, b, kHalfL, a.cos_h, a.sin_h, dt) > kMargin ||
-         GapAlong(b, a, kHalfL, b.cos_h, b.sin_h, dt) > kMargin;
+  return GapAlong(a, b, kHalfW, -a.heading.sin(), a.heading.cos(), dt) > kMargin ||
+         GapAlong(b, a, kHalfW, -b.heading.sin(), b.heading.cos(), dt) > kMargin ||
+         GapAlong(a, b, kHalfL, a.heading.cos(), a.heading.sin(), dt) > kMargin ||
+         GapAlong(b, a, kHalfL, b.heading.cos(), b.heading.sin(), dt) > kMargin;
 }
 
 // The rest of handle_collisions for a pair that passed the broad phase: the polygon test, then

@@ -10,6 +10,8 @@
 namespace fullcycle::env {
 namespace {
 
+static_assert(Road::kStraight, "the lane updates and the aligned step: parallel lanes along +x");
+
 constexpr double kHalfLength = kVehicleLength / 2;  // [m] LENGTH / 2 of the bicycle model
 
 // Whether x lies where ClosestLane's longitudinal terms max(x - L, 0) and max(-x, 0) are both +0.
@@ -21,32 +23,27 @@ bool NearCentre(double y, int lane) {
   return lateral > -1.0 && lateral < 1.0;
 }
 
-// The closest lane after a step, where it may have changed. Within 1 m of its lane's centre
-// (e.g. settling after a lane change) and within the lanes' span, the lane's |r| is below 1 and
-// every other lane's above 3, and the rest of distance_with_heading (the angle term, at most pi
-// for a finite heading) is the same for every lane: the lane is still the closest. Returns
+// The closest lane after a step, where it may have changed: kept, without a search, within 1 m of
+// its centre and the lanes' span (docs/simulator.md, "Why the shortcuts are exact": Lanes). Returns
 // whether it was kept so.
 bool UpdateLane(Vehicle& vehicle, const Road& road) {
-  const bool near_centre = NearCentre(vehicle.y, vehicle.lane) && std::isfinite(vehicle.heading) &&
-                           WithinLaneSpan(vehicle.x);
-  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading);
+  const bool near_centre = NearCentre(vehicle.y, vehicle.lane) &&
+                           std::isfinite(vehicle.heading.angle()) && WithinLaneSpan(vehicle.x);
+  if (!near_centre) vehicle.lane = road.ClosestLane(vehicle.x, vehicle.y, vehicle.heading.angle());
   return near_centre;
 }
 
-// KinematicStep's general step below for an aligned vehicle (heading and steering signed zeros,
-// most vehicles), no impact pending and a finite speed, with its libm values written out: tan,
-// atan and sin return the zero, cos 1, and 0.5 * +-0 is +-0. Every operation on the vehicle's
-// fields is the general step's, in its order. The products with zeros are zeros, so y and the
-// heading compare equal to before (cos_h and sin_h stay), and the lane can only change where the
-// general step would search for it.
+// KinematicStep's general step for a vehicle with heading and steering signed zeros, no impact
+// pending and a finite speed, its libm values written out (docs/simulator.md, "Why the shortcuts
+// are exact": The aligned step).
 bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_current) {
   const double x_before = vehicle.x;
   const double beta = 0.5 * vehicle.steering;
-  const double course = vehicle.heading + beta;
+  const double course = vehicle.heading.angle() + beta;
   vehicle.x += (vehicle.speed * 1.0) * dt;
   vehicle.y += (vehicle.speed * course) * dt;
-  // (speed * beta) / L/2 is a signed zero (beta is), which * (1 / L/2) gives as well.
-  vehicle.heading += ((vehicle.speed * beta) * (1 / kHalfLength)) * dt;
+  // (speed * beta) / (L/2) is a signed zero, as is (speed * beta) * (1 / (L/2)).
+  vehicle.heading.AddSignedZero(((vehicle.speed * beta) * (1 / kHalfLength)) * dt);
   vehicle.speed += vehicle.acceleration * dt;
   const bool same_lane_rows =
       lane_is_current && WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
@@ -55,34 +52,6 @@ bool AlignedStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_cur
 }
 
 }  // namespace
-
-int Road::ClosestLane(double x, double y, double heading) const {
-  // distance_with_heading = |r| + max(s - L, 0) + max(-s, 0) + |wrap(heading - 0)|, summed in
-  // that order; the first minimum in lane order wins.
-  const double beyond_end = PyMax(x - kLaneLength, 0.0);
-  const double before_start = PyMax(0.0 - x, 0.0);
-  const double angle = std::fabs(WrapToPi(heading - 0.0));
-  auto distance = [&](int lane) {
-    return std::fabs(Lateral(y, lane)) + beyond_end + before_start + angle;
-  };
-  constexpr int kMaxLanesForShortcut = 100;
-  if (beyond_end + before_start + angle < 1.0 && lanes_count <= kMaxLanesForShortcut) {
-    // The distances are then |r| plus less than 1 m with rounding errors far below a metre,
-    // so only the lanes whose centres bracket y can be the minimum.
-    const auto [first, second] = BracketingLanes(y, lanes_count);
-    return second != first && distance(second) < distance(first) ? second : first;
-  }
-  int best_lane = 0;
-  double best = 0.0;
-  for (int lane = 0; lane < lanes_count; ++lane) {
-    const double d = distance(lane);
-    if (lane == 0 || d < best) {
-      best = d;
-      best_lane = lane;
-    }
-  }
-  return best_lane;
-}
 
 int SpeedToIndex(double speed, const std::vector<double>& target_speeds) {
   const int n = static_cast<int>(target_speeds.size());
@@ -99,7 +68,7 @@ double SteeringControlOffCentre(const Vehicle& vehicle, int target_lane) {
       Asin(Clip(lateral_speed_command / NotZero(vehicle.speed), -1.0, 1.0));
   // The lane heading ahead is 0 on a straight road.
   const double heading_ref = 0.0 + Clip(heading_command, -kPi / 4, kPi / 4);
-  const double heading_rate_command = kKpHeading * WrapToPi(heading_ref - vehicle.heading);
+  const double heading_rate_command = kKpHeading * WrapToPi(heading_ref - vehicle.heading.angle());
   const double slip_angle_command =
       Asin(Clip(kHalfLength / NotZero(vehicle.speed) * heading_rate_command, -1.0, 1.0));
   const double steering = Atan(2 * Tan(slip_angle_command));
@@ -139,20 +108,20 @@ bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
     vehicle.steering = 0.0;
     vehicle.acceleration = -1.0 * vehicle.speed;
   }
-  if (vehicle.speed > kMaxSpeed) {
-    vehicle.acceleration = PyMin(vehicle.acceleration, 1.0 * (kMaxSpeed - vehicle.speed));
-  } else if (vehicle.speed < kMinSpeed) {
-    vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinSpeed - vehicle.speed));
+  if (vehicle.speed > kMaxVehicleSpeed) {
+    vehicle.acceleration = PyMin(vehicle.acceleration, 1.0 * (kMaxVehicleSpeed - vehicle.speed));
+  } else if (vehicle.speed < kMinVehicleSpeed) {
+    vehicle.acceleration = PyMax(vehicle.acceleration, 1.0 * (kMinVehicleSpeed - vehicle.speed));
   }
 
-  if (vehicle.steering == 0.0 && vehicle.heading == 0.0 && !vehicle.has_impact &&
+  if (vehicle.steering == 0.0 && vehicle.heading.angle() == 0.0 && !vehicle.has_impact &&
       std::isfinite(vehicle.speed)) {
     return AlignedStep(vehicle, dt, road, lane_is_current);
   }
   const double x_before = vehicle.x;
   const double y_before = vehicle.y;
   const double beta = Atan(0.5 * Tan(vehicle.steering));
-  const double course = vehicle.heading + beta;
+  const double course = vehicle.heading.angle() + beta;
   double sin_course = 0.0;
   double cos_course = 0.0;
   SinCos(course, sin_course, cos_course);
@@ -164,19 +133,14 @@ bool KinematicStep(Vehicle& vehicle, double dt, const Road& road, bool lane_is_c
     vehicle.crashed = true;
     vehicle.has_impact = false;
   }
-  const double heading_before = vehicle.heading;
-  vehicle.heading += ((vehicle.speed * Sin(beta)) / kHalfLength) * dt;
-  if (vehicle.heading != heading_before) {
-    SinCos(vehicle.heading, vehicle.sin_h, vehicle.cos_h);
-  }
+  const double heading_before = vehicle.heading.angle();
+  vehicle.heading.Set(heading_before + ((vehicle.speed * Sin(beta)) / kHalfLength) * dt);
   vehicle.speed += vehicle.acceleration * dt;
-  // With y and the heading unchanged and x within the lane span before and after, every lane
-  // distance is the same as before the step, so is their argmin.
-  const bool same_distances = vehicle.y == y_before && vehicle.heading == heading_before &&
+  // Unchanged distances, unchanged argmin (Lanes).
+  const bool same_distances = vehicle.y == y_before && vehicle.heading.angle() == heading_before &&
                               WithinLaneSpan(x_before) && WithinLaneSpan(vehicle.x);
   if (lane_is_current && same_distances) return true;
-  // Near the centre of the same lane before and after, within the span: in its own lane's row
-  // only, both times (LaneIndex::Build).
+  // Near the same lane's centre before and after, within the span: in its own lane's row only.
   const bool near_before = NearCentre(y_before, vehicle.lane) && WithinLaneSpan(x_before);
   return UpdateLane(vehicle, road) && near_before;
 }

@@ -17,6 +17,8 @@
 namespace fullcycle::env {
 namespace {
 
+static_assert(Road::kStraight, "SpawnX: the front-most vehicle is the one of largest x");
+
 constexpr double kSpawnJitterLow = 0.9;  // create_random offset factor range
 constexpr double kSpawnJitterHigh = 1.1;
 constexpr double kSpawnSpeedLow = 0.7;  // traffic spawn speed range, fraction of the limit
@@ -78,7 +80,7 @@ void HighwayEnv::SpawnVehicles() {
   ego.speed = config_.ego_initial_speed;
   ego.x = SpawnX(ego.speed, config_.ego_spacing);
   ego.y = Road::LaneCenter(ego.lane);
-  ego.lane = road_.ClosestLane(ego.x, ego.y, ego.heading);
+  ego.lane = road_.ClosestLane(ego.x, ego.y, ego.heading.angle());
   ego.target_lane = ego.lane;
   ego.target_speed = ego.speed;
   ego.speed_index = SpeedToIndex(ego.target_speed, ego_params_.target_speeds);
@@ -96,7 +98,7 @@ void HighwayEnv::SpawnVehicles() {
                                                         kSpawnSpeedHigh * road_.speed_limit);
     v.x = SpawnX(v.speed, spacing);
     v.y = Road::LaneCenter(v.lane);
-    v.lane = road_.ClosestLane(v.x, v.y, v.heading);
+    v.lane = road_.ClosestLane(v.x, v.y, v.heading.angle());
     v.target_lane = v.lane;
     v.target_speed = v.speed;
     v.timer = PyMod((v.x + v.y) * kPi, kLaneChangeDelay);
@@ -112,39 +114,80 @@ ResetResult HighwayEnv::Reset(std::optional<std::uint64_t> seed) {
   state_.sim_steps = 0;
   state_.episode_started = true;
   SpawnVehicles();
-  lanes_current_ = true;
-  x_order_current_ = false;
-  lane_index_current_ = false;
+  caches_.Invalidate();
+  caches_.lanes_current = true;  // SpawnVehicles gives every vehicle its closest lane
   ResetResult result;
   result.obs = Observe();
   result.info = MakeInfo(-1);
   return result;
 }
 
+#ifdef FULLCYCLE_DEBUG_CHECKS  // only FULLCYCLE_DCHECK calls them
+bool HighwayEnv::HeadingsMatch() const {
+  for (const Vehicle& v : state_.vehicles) {
+    if (!v.heading.CacheMatches()) return false;
+  }
+  return true;
+}
+
+bool HighwayEnv::LanesMatch() const {
+  for (const Vehicle& v : state_.vehicles) {
+    if (v.IsControlled() && v.lane != road_.ClosestLane(v.x, v.y, v.heading.angle())) return false;
+  }
+  return true;
+}
+
+bool HighwayEnv::XOrderMatches() const {
+  XOrder sorted = caches_.x_order;
+  SortByX(state_.vehicles, sorted);
+  const XOrder& kept = caches_.x_order;
+  if (sorted.index != kept.index || sorted.has_ties != kept.has_ties ||
+      sorted.max_speed != kept.max_speed || sorted.x.size() != kept.x.size()) {
+    return false;
+  }
+  for (std::size_t k = 0; k < kept.x.size(); ++k) {
+    if (!EqualOrBothNan(sorted.x[k], kept.x[k])) return false;
+  }
+  return true;
+}
+
+bool HighwayEnv::LaneIndexMatches() const {
+  LaneIndex rebuilt;
+  rebuilt.Build(state_.vehicles, caches_.x_order, road_.lanes_count);
+  return caches_.lane_index.HoldsRowsOf(rebuilt);
+}
+#endif
+
 void HighwayEnv::SimulateFrame(bool first_frame, int action) {
   std::vector<Vehicle>& vehicles = state_.vehicles;
+  FULLCYCLE_DCHECK(HeadingsMatch());
+  FULLCYCLE_DCHECK(!caches_.lanes_current || LanesMatch());
+  FULLCYCLE_DCHECK(!caches_.x_order_current || XOrderMatches());
+  FULLCYCLE_DCHECK(!caches_.lane_index_current || LaneIndexMatches());
   if (first_frame) ApplyMetaAction(vehicles.front(), action, road_, ego_params_);
   // Road.act: every vehicle decides in road order; positions do not change meanwhile.
-  if (!x_order_current_) SortByX(vehicles, x_order_);
-  if (!lane_index_current_) lane_index_.Build(vehicles, x_order_, road_.lanes_count);
-  // The ego acts first in road order, but no traffic decision reads what the ego's control
-  // writes (its steering and acceleration) and the ego's control reads nothing traffic decides:
-  // it runs last, next to the ego's step (measured about 1% faster).
+  if (!caches_.x_order_current) SortByX(vehicles, caches_.x_order);
+  if (!caches_.lane_index_current) {
+    caches_.lane_index.Build(vehicles, caches_.x_order, road_.lanes_count);
+  }
+  // The ego acts first in road order, but no traffic decision reads what its control writes
+  // (steering, acceleration), nor does its control read what traffic decides: it runs last.
   const double dt = 1.0 / config_.simulation_frequency;
-  ActTraffic(vehicles, road_, lane_index_, dt, traffic_);
+  ActTraffic(vehicles, road_, caches_.lane_index, dt, traffic_);
   // The road's one ego is its first vehicle (SpawnVehicles puts it there, RemoveVehicle keeps it).
   if (vehicles.front().kind == VehicleKind::kEgo) EgoControl(vehicles.front(), ego_params_);
   // Road.step: every vehicle moves, then all pairs are tested for collisions.
   bool same_lane_rows = true;
-  for (Vehicle& v : vehicles) same_lane_rows &= KinematicStep(v, dt, road_, lanes_current_);
-  lanes_current_ = true;
-  SortByX(vehicles, x_order_);
-  x_order_current_ = true;
+  for (Vehicle& v : vehicles) same_lane_rows &= KinematicStep(v, dt, road_, caches_.lanes_current);
+  caches_.lanes_current = true;
+  SortByX(vehicles, caches_.x_order);
+  caches_.x_order_current = true;
   // The rows keep their members and order (the neighbour search reads x off the vehicles). With
   // equal x's, rare, Build runs again for its tie flags (a flag left set from an earlier tie only
   // sends Find the careful way, same result).
-  lane_index_current_ = same_lane_rows && !x_order_.moved && !x_order_.has_ties;
-  HandleCollisions(vehicles, x_order_, dt, collisions_);
+  caches_.lane_index_current =
+      same_lane_rows && !caches_.x_order.moved && !caches_.x_order.has_ties;
+  HandleCollisions(vehicles, caches_.x_order, dt, collisions_);
   ++state_.sim_steps;
 }
 
@@ -195,7 +238,7 @@ RewardTerms HighwayEnv::ComputeRewardTerms() const {
   const int n = road_.lanes_count;
   terms.right_lane =
       static_cast<double>(ego.target_lane) / static_cast<double>(n - 1 > 1 ? n - 1 : 1);
-  const double forward_speed = ego.speed * ego.cos_h;
+  const double forward_speed = ego.speed * ego.heading.cos();
   const double scaled =
       Lmap(forward_speed, config_.reward_speed_range[0], config_.reward_speed_range[1], 0.0, 1.0);
   terms.high_speed = Clip(scaled, 0.0, 1.0);
@@ -252,8 +295,7 @@ void HighwayEnv::AddStaticVehicle(double x, int lane) {
   v.y = Road::LaneCenter(lane);
   v.lane = v.target_lane = lane;
   state_.vehicles.push_back(v);
-  x_order_current_ = false;
-  lane_index_current_ = false;
+  caches_.Invalidate();
 }
 
 void HighwayEnv::RemoveVehicle(std::size_t index) {
@@ -261,8 +303,7 @@ void HighwayEnv::RemoveVehicle(std::size_t index) {
     throw std::out_of_range("RemoveVehicle: bad index");
   }
   state_.vehicles.erase(state_.vehicles.begin() + static_cast<std::ptrdiff_t>(index));
-  x_order_current_ = false;
-  lane_index_current_ = false;
+  caches_.Invalidate();
 }
 
 }  // namespace fullcycle::env
