@@ -58,8 +58,7 @@ Look at them:
       (table.md, table.csv, runs.csv, curves/*.png: the learning curves)
   $(shown "$bin/fullcycle-eval") --checkpoint $run_dir/model.pt --config $run_dir/config.yaml
       (the trained agent's greedy policy on 100 fresh episodes, without learning)
-  $(shown "$bin/fullcycle-eval") --checkpoint $run_dir/model.pt --config $run_dir/config.yaml
-      --episodes 3 --record $run_dir-episodes   (on the same line as the previous)
+  $(shown "$bin/fullcycle-eval") --checkpoint $run_dir/model.pt --config $run_dir/config.yaml --episodes 3 --record $run_dir-episodes
   $(shown "$bin/fullcycle-view") $run_dir-episodes --out $run_dir-episodes.html
       (three of its episodes, to watch in a browser: the road, the attacks, its decisions)
 EOF
