@@ -108,11 +108,11 @@ class Learner {
   EpsilonSchedule epsilon_;
   env::NumpyRng explore_rng_;
   TensorBatch batch_;
-  torch::Tensor act_input_;  // [1, obs_size]
+  torch::Tensor act_input_;     // [1, obs_size]
   torch::Tensor act_grad_q_;    // [1, num_actions]
   torch::Tensor act_grad_obs_;  // [1, obs_size]
-  torch::Tensor targets_;    // [B]
-  torch::Tensor grad_q_;     // [B, num_actions]
+  torch::Tensor targets_;       // [B]
+  torch::Tensor grad_q_;        // [B, num_actions]
   std::int64_t updates_done_ = 0;
   std::int64_t env_steps_ = 0;
 };

@@ -201,8 +201,8 @@ double QNetworkKernels::Backward(const at::Tensor& grad_q, const FusedAdam& adam
 }
 
 void QNetworkKernels::InputGradient(const at::Tensor& grad_q, const at::Tensor& grad_x) {
-  if (grad_x.dim() != 2 || grad_x.size(0) != grad_q.size(0) ||
-      grad_x.size(1) != input_.size(1) || !grad_x.is_contiguous()) {
+  if (grad_x.dim() != 2 || grad_x.size(0) != grad_q.size(0) || grad_x.size(1) != input_.size(1) ||
+      !grad_x.is_contiguous()) {
     throw std::invalid_argument("QNetworkKernels::InputGradient: grad_x must be [rows, obs]");
   }
   adam_ = nullptr;
@@ -216,8 +216,7 @@ void QNetworkKernels::BackwardAll(const at::Tensor& grad_q, const at::Tensor& gr
     throw std::invalid_argument("QNetworkKernels::Backward: grad_q must be [rows <= batch, A]");
   }
   const at::Tensor features = trunk_.empty() ? input_ : trunk_.back().out;
-  const at::Tensor features_grad =
-      trunk_.empty() ? grad_x : trunk_.back().grad.narrow(0, 0, rows);
+  const at::Tensor features_grad = trunk_.empty() ? grad_x : trunk_.back().grad.narrow(0, 0, rows);
 
   if (streams_.size() == 1) {
     BackwardStack(streams_[0], grad_q, features, features_grad, /*accumulate=*/false, rows);

@@ -86,12 +86,12 @@ class QNetworkKernels {
   bool has_grads_;
   Stack trunk_;
   std::vector<Stack> streams_;
-  at::Tensor q_;                  // [max_rows, num_actions], dueling output
-  at::Tensor input_;              // the last Forward's x
+  at::Tensor q_;                     // [max_rows, num_actions], dueling output
+  at::Tensor input_;                 // the last Forward's x
   at::Tensor block_;                 // scratch for gradient blocks under adam_
   const FusedAdam* adam_ = nullptr;  // set during a Backward with Adam
   double squares_ = 0.0;             // its sum of squared gradients
-  bool parameters_ = true;        // false during InputGradient
+  bool parameters_ = true;           // false during InputGradient
   std::int64_t rows_ = 0;
 };
 

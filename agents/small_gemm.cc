@@ -65,7 +65,8 @@ inline float Sum(const V& v) {
   return s[0];
 }
 
-constexpr int kFwdRows = 1, kFwdCols = 1, kDxRows = 1, kDxAccumulators = 1, kDwRows = 1, kDwVecs = 1;
+constexpr int kFwdRows = 1, kFwdCols = 1, kDxRows = 1, kDxAccumulators = 1, kDwRows = 1,
+              kDwVecs = 1;
 
 #include "agents/small_gemm_kernel.inc"
 
@@ -83,7 +84,9 @@ namespace avx512 {
 using V = __m512;
 
 inline V Zero() { return _mm512_setzero_ps(); }
-inline void Prefetch(const float* p) { _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0); }
+inline void Prefetch(const float* p) {
+  _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0);
+}
 inline V Load(const float* p) { return _mm512_loadu_ps(p); }
 inline __mmask16 FirstLanes(int count) { return static_cast<__mmask16>((1u << count) - 1u); }
 inline V LoadFirst(const float* p, int count) {
@@ -96,13 +99,15 @@ inline V FmaScalar(float a, V b, V c) { return _mm512_fmadd_ps(_mm512_set1_ps(a)
 inline V Add(V a, V b) { return _mm512_add_ps(a, b); }
 
 inline float Sum(V v) {
-  const __m256 s8 = _mm256_add_ps(_mm512_castps512_ps256(v), _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
+  const __m256 s8 = _mm256_add_ps(_mm512_castps512_ps256(v),
+                                  _mm256_castpd_ps(_mm512_extractf64x4_pd(_mm512_castps_pd(v), 1)));
   const __m128 s4 = _mm_add_ps(_mm256_castps256_ps128(s8), _mm256_extractf128_ps(s8, 1));
   const __m128 s2 = _mm_add_ps(s4, _mm_movehl_ps(s4, s4));
   return _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps(s2, s2, 1)));
 }
 
-constexpr int kFwdRows = 4, kFwdCols = 6, kDxRows = 12, kDxAccumulators = 24, kDwRows = 8, kDwVecs = 3;
+constexpr int kFwdRows = 4, kFwdCols = 6, kDxRows = 12, kDxAccumulators = 24, kDwRows = 8,
+              kDwVecs = 3;
 
 #include "agents/small_gemm_kernel.inc"
 
@@ -118,13 +123,16 @@ struct V {
 };
 
 inline V Zero() { return {_mm256_setzero_ps(), _mm256_setzero_ps()}; }
-inline void Prefetch(const float* p) { _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0); }
+inline void Prefetch(const float* p) {
+  _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0);
+}
 inline V Load(const float* p) { return {_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8)}; }
 inline __m256i FirstLanes(int count) {
   return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
 }
 inline V LoadFirst(const float* p, int count) {
-  return {_mm256_maskload_ps(p, FirstLanes(count)), _mm256_maskload_ps(p + 8, FirstLanes(count - 8))};
+  return {_mm256_maskload_ps(p, FirstLanes(count)),
+          _mm256_maskload_ps(p + 8, FirstLanes(count - 8))};
 }
 inline void Store(float* p, const V& v) {
   _mm256_storeu_ps(p, v.lo);
@@ -152,7 +160,8 @@ inline float Sum(const V& v) {
   return _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps(s2, s2, 1)));
 }
 
-constexpr int kFwdRows = 2, kFwdCols = 2, kDxRows = 4, kDxAccumulators = 4, kDwRows = 4, kDwVecs = 1;
+constexpr int kFwdRows = 2, kFwdCols = 2, kDxRows = 4, kDxAccumulators = 4, kDwRows = 4,
+              kDwVecs = 1;
 
 #include "agents/small_gemm_kernel.inc"
 
@@ -174,8 +183,9 @@ GemmPath AutoPath() {
     for (GemmPath path : {GemmPath::kAvx512, GemmPath::kAvx2, GemmPath::kPortable}) {
       if (std::string_view(chosen) == GemmPathName(path)) return Checked(path);
     }
-    throw std::invalid_argument(std::string("FULLCYCLE_GEMM_KERNEL=") + chosen +
-                                ": expected avx512, avx2 or portable (or unset: the best available)");
+    throw std::invalid_argument(
+        std::string("FULLCYCLE_GEMM_KERNEL=") + chosen +
+        ": expected avx512, avx2 or portable (or unset: the best available)");
   }
   return GemmPathAvailable(GemmPath::kAvx512) ? GemmPath::kAvx512
          : GemmPathAvailable(GemmPath::kAvx2) ? GemmPath::kAvx2
@@ -229,14 +239,14 @@ GemmPath ActiveGemmPath() { return Resolve(GemmPath::kAuto); }
 
 // One dispatch for every product: the path's function with the same arguments.
 #if FULLCYCLE_GEMM_X86
-#define FULLCYCLE_GEMM_DISPATCH(path, function, ...)  \
-  switch (Resolve(path)) {                            \
-    case GemmPath::kAvx512:                           \
-      return avx512::function(__VA_ARGS__);           \
-    case GemmPath::kAvx2:                             \
-      return avx2::function(__VA_ARGS__);             \
-    default:                                          \
-      return portable::function(__VA_ARGS__);         \
+#define FULLCYCLE_GEMM_DISPATCH(path, function, ...) \
+  switch (Resolve(path)) {                           \
+    case GemmPath::kAvx512:                          \
+      return avx512::function(__VA_ARGS__);          \
+    case GemmPath::kAvx2:                            \
+      return avx2::function(__VA_ARGS__);            \
+    default:                                         \
+      return portable::function(__VA_ARGS__);        \
   }
 #else
 #define FULLCYCLE_GEMM_DISPATCH(path, function, ...) \

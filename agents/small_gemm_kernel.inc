@@ -2,11 +2,10 @@
 // once per instruction-set path (small_gemm.cc). The including namespace defines V (16 floats),
 // Zero, Load, LoadFirst (lanes >= count are 0), Store, StoreFirst, Fma (a b + c, one rounding),
 // FmaScalar (splat(a) b + c), Add, Sum (the fixed pairwise tree) and the tile sizes kFwdRows,
-// kFwdCols, kDxRows, kDxAccumulators, kDwRows, kDwVecs. Each output's roundings do not depend on the tile
-// it is computed in, so the tile sizes are free per path.
+// kFwdCols, kDxRows, kDxAccumulators, kDwRows, kDwVecs. Each output's roundings do not depend on
+// the tile it is computed in, so the tile sizes are free per path.
 
 constexpr int kLanes = 16;
-#define FULLCYCLE_UNROLL _Pragma("GCC unroll 32")
 
 // Calls body.template operator()<R>() for R = rows (1 <= rows <= kMax).
 template <int kMax, typename Body>
@@ -52,21 +51,28 @@ template <int R, int C>
 void ForwardTile(const float* x, const float* w, std::int64_t k, const float* bias, float* y,
                  std::int64_t ldy) {
   V acc[R][C];
-  FULLCYCLE_UNROLL for (auto& row : acc)
-    FULLCYCLE_UNROLL for (V& a : row) a = Zero();
+#pragma GCC unroll 32
+  for (auto& row : acc)
+#pragma GCC unroll 32
+    for (V& a : row) a = Zero();
   auto step = [&](std::int64_t p, int count) {
     V xv[R];
-    FULLCYCLE_UNROLL for (int r = 0; r < R; ++r) xv[r] = LoadPart(x + r * k + p, count);
-    FULLCYCLE_UNROLL for (int c = 0; c < C; ++c) {
+#pragma GCC unroll 32
+    for (int r = 0; r < R; ++r) xv[r] = LoadPart(x + r * k + p, count);
+#pragma GCC unroll 32
+    for (int c = 0; c < C; ++c) {
       const V wv = LoadPart(w + c * k + p, count);
-      FULLCYCLE_UNROLL for (int r = 0; r < R; ++r) acc[r][c] = Fma(xv[r], wv, acc[r][c]);
+#pragma GCC unroll 32
+      for (int r = 0; r < R; ++r) acc[r][c] = Fma(xv[r], wv, acc[r][c]);
     }
   };
   std::int64_t p = 0;
   for (; p + kLanes <= k; p += kLanes) step(p, kLanes);
   if (p < k) step(p, static_cast<int>(k - p));
-  FULLCYCLE_UNROLL for (int r = 0; r < R; ++r)
-    FULLCYCLE_UNROLL for (int c = 0; c < C; ++c) y[r * ldy + c] = Sum(acc[r][c]) + bias[c];
+#pragma GCC unroll 32
+  for (int r = 0; r < R; ++r)
+#pragma GCC unroll 32
+    for (int c = 0; c < C; ++c) y[r * ldy + c] = Sum(acc[r][c]) + bias[c];
 }
 
 // Column tiles outside, row tiles inside: a tile of weight rows stays in L1 for every row tile.
@@ -90,20 +96,28 @@ template <int R, int VECS, bool kFull>
 void InputGradTile(const float* dy, std::int64_t n, const float* w, std::int64_t k, int width,
                    float* dx, bool accumulate) {
   V acc[R][VECS];
-  FULLCYCLE_UNROLL for (auto& row : acc)
-    FULLCYCLE_UNROLL for (V& a : row) a = Zero();
+#pragma GCC unroll 32
+  for (auto& row : acc)
+#pragma GCC unroll 32
+    for (V& a : row) a = Zero();
   for (std::int64_t j = 0; j < n; ++j) {
     const float* w_row = w + j * k;
-    FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) Prefetch(w_row + kPrefetchRows * k + v * kLanes);
+#pragma GCC unroll 32
+    for (int v = 0; v < VECS; ++v) Prefetch(w_row + kPrefetchRows * k + v * kLanes);
     V wv[VECS];
-    FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) wv[v] = LoadCols<kFull>(w_row + v * kLanes, width - v * kLanes);
-    FULLCYCLE_UNROLL for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 32
+    for (int v = 0; v < VECS; ++v) wv[v] = LoadCols<kFull>(w_row + v * kLanes, width - v * kLanes);
+#pragma GCC unroll 32
+    for (int r = 0; r < R; ++r) {
       const float d = dy[r * n + j];
-      FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) acc[r][v] = FmaScalar(d, wv[v], acc[r][v]);
+#pragma GCC unroll 32
+      for (int v = 0; v < VECS; ++v) acc[r][v] = FmaScalar(d, wv[v], acc[r][v]);
     }
   }
-  FULLCYCLE_UNROLL for (int r = 0; r < R; ++r) {
-    FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) {
+#pragma GCC unroll 32
+  for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 32
+    for (int v = 0; v < VECS; ++v) {
       float* out = dx + r * k + v * kLanes;
       const int count = width - v * kLanes;
       const V value = accumulate ? Add(LoadPart(out, count), acc[r][v]) : acc[r][v];
@@ -140,22 +154,29 @@ void InputGrad(const float* dy, std::int64_t m, std::int64_t n, const float* w, 
 
 // dw[r, p0 + l] = sum_i dy[i, r] x[i, p0 + l] for R rows (dy offset to the first row's column).
 template <int R, int VECS, bool kFull>
-void WeightGradTile(const float* dy, std::int64_t m, std::int64_t n, const float* x,
-                    std::int64_t k, int width, float* dw) {
+void WeightGradTile(const float* dy, std::int64_t m, std::int64_t n, const float* x, std::int64_t k,
+                    int width, float* dw) {
   V acc[R][VECS];
-  FULLCYCLE_UNROLL for (auto& row : acc)
-    FULLCYCLE_UNROLL for (V& a : row) a = Zero();
+#pragma GCC unroll 32
+  for (auto& row : acc)
+#pragma GCC unroll 32
+    for (V& a : row) a = Zero();
   for (std::int64_t i = 0; i < m; ++i) {
     const float* x_row = x + i * k;
     V xv[VECS];
-    FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) xv[v] = LoadCols<kFull>(x_row + v * kLanes, width - v * kLanes);
-    FULLCYCLE_UNROLL for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 32
+    for (int v = 0; v < VECS; ++v) xv[v] = LoadCols<kFull>(x_row + v * kLanes, width - v * kLanes);
+#pragma GCC unroll 32
+    for (int r = 0; r < R; ++r) {
       const float d = dy[i * n + r];
-      FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) acc[r][v] = FmaScalar(d, xv[v], acc[r][v]);
+#pragma GCC unroll 32
+      for (int v = 0; v < VECS; ++v) acc[r][v] = FmaScalar(d, xv[v], acc[r][v]);
     }
   }
-  FULLCYCLE_UNROLL for (int r = 0; r < R; ++r) {
-    FULLCYCLE_UNROLL for (int v = 0; v < VECS; ++v) {
+#pragma GCC unroll 32
+  for (int r = 0; r < R; ++r) {
+#pragma GCC unroll 32
+    for (int v = 0; v < VECS; ++v) {
       const int count = width - v * kLanes;
       if (count >= kLanes) {
         Store(dw + r * k + v * kLanes, acc[r][v]);

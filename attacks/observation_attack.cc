@@ -54,8 +54,7 @@ void GradientSign(agents::Learner& learner, std::span<const float> x, Observatio
   for (float& g : sign) g = Sign(g);
 }
 
-namespace {
-}  // namespace
+namespace {}  // namespace
 
 void Validate(const ObservationAttackConfig& c, const char* where) {
   const std::string at(where);

@@ -33,8 +33,7 @@ struct OldName {
 // Before, configs/ held textbook-DQN configs (dqn.yaml, dqn_action.yaml, ... on defaults.yaml)
 // and configs/paper/ the paper's cells.
 std::vector<OldName> OldNames() {
-  std::vector<OldName> names = {
-      {"defaults.yaml", std::string(kVariantPrefix) + "base.yaml"}};
+  std::vector<OldName> names = {{"defaults.yaml", std::string(kVariantPrefix) + "base.yaml"}};
   for (const std::string algorithm : kAlgorithms) {
     names.push_back({algorithm + ".yaml", kVariantPrefix + algorithm + "_none.yaml"});
     for (const std::string setting : kSettings) {

@@ -51,10 +51,11 @@ std::string IsoTimeNow() {
 }
 
 std::string ResolvedConfigText(const ExperimentConfig& config) {
-  std::string text = "# Resolved by fullcycle-train " + std::string(kVersion) + " (commit " +
-                     GitCommit() + "), started " + IsoTimeNow() + ".\n# Source: " + config.file +
-                     "; every default is filled in. Loadable as a config.\n# Kernels: " +
-                     KernelDescription() + ".\n";
+  std::string text =
+      "# Resolved by fullcycle-train " + std::string(kVersion) + " (commit " + GitCommit() +
+      "), started " + IsoTimeNow() + ".\n# Source: " + config.file +
+      "; every default is filled in. Loadable as a config.\n# Kernels: " + KernelDescription() +
+      ".\n";
   return text + JsonToYamlText(ExperimentToJson(config));
 }
 

@@ -20,6 +20,7 @@ case "${1:-}" in
     packages+=(slurm-wlm munge)  # a one-node cluster for sweep.sh --slurm and its test
     packages+=(python3-torch)    # test/python/checkpoint_read_test.py reads model.pt in Python
     packages+=(chromium)         # test/scripts/viewer_test.py opens fullcycle-view's page
+    packages+=(clang-format)     # scripts/check-format.sh
     ;;
   *) echo "install-deps: unknown option $1 (usage: install-deps.sh [--slurm])" >&2; exit 2 ;;
 esac

@@ -5,8 +5,8 @@
 namespace fullcycle::apps {
 
 struct FmaPeak {
-  double gflops = 0.0;     // FP32 GFLOP/s (an FMA counts 2 per lane), best of several runs
-  const char* isa = "";    // "avx512" or "avx2" ("none" without either: gflops 0)
+  double gflops = 0.0;   // FP32 GFLOP/s (an FMA counts 2 per lane), best of several runs
+  const char* isa = "";  // "avx512" or "avx2" ("none" without either: gflops 0)
 };
 
 FmaPeak MeasureFmaPeak();

@@ -56,8 +56,8 @@ Timing UpdateMs(const lib::ExperimentConfig& config) {
 }
 
 void RunAll(const LoopOptions& options) {
-  const fs::path scratch = fs::temp_directory_path() /
-                           ("fullcycle-bench-loop-" + std::to_string(getpid()));
+  const fs::path scratch =
+      fs::temp_directory_path() / ("fullcycle-bench-loop-" + std::to_string(getpid()));
   std::printf("CPU: %s\n", CpuDescription().c_str());
   std::printf(
       "loop bench: runs of %lld and %lld updates per config, one thread; ms, thread CPU time "

@@ -12,8 +12,8 @@
 #include "agents/agent_config.h"
 #include "agents/learner.h"
 #include "agents/single_thread.h"
-#include "agents/tensor_batch.h"
 #include "agents/small_gemm.h"
+#include "agents/tensor_batch.h"
 #include "agents/textbook_update.h"
 #include "apps/bench/fma_peak.h"
 #include "apps/bench/host.h"
@@ -26,8 +26,8 @@
 namespace fullcycle::apps {
 namespace {
 
-constexpr std::int64_t kObsSize = 20;    // the authors' input_net (5 rows x 4 features)
-constexpr std::int64_t kNumActions = 5;  // output_net
+constexpr std::int64_t kObsSize = 20;     // the authors' input_net (5 rows x 4 features)
+constexpr std::int64_t kNumActions = 5;   // output_net
 constexpr double kTargetPeakShare = 0.6;  // an update at >= 60% of the FMA peak
 constexpr std::uint64_t kSeed = 7;
 constexpr int kActsPerTrial = 200;  // greedy actions and FGSM perturbations timed per trial
@@ -136,9 +136,8 @@ void PrintHeader(int updates, int trials, const FmaPeak& peak) {
   std::printf(
       "ms per call, wall clock (thread CPU time in brackets: robust to a busy machine); "
       "GFLOP/s and share of peak from the CPU time\n");
-  std::printf("%-12s %20s %20s %14s %8s %6s %18s %18s %s\n", "algorithm", "textbook ms",
-              "ours ms", "speed-up", "GFLOP/s", "peak", "greedy act ms", "FGSM ms",
-              ">= 60% of peak");
+  std::printf("%-12s %20s %20s %14s %8s %6s %18s %18s %s\n", "algorithm", "textbook ms", "ours ms",
+              "speed-up", "GFLOP/s", "peak", "greedy act ms", "FGSM ms", ">= 60% of peak");
 }
 
 void RunAll(int updates, int trials) {

@@ -27,8 +27,8 @@ void FillReplay(Learner& learner, std::uint64_t seed) {
 }
 
 struct ParamDiff {
-  double max = 0.0;            // largest |a - b|
-  double share_above = 0.0;    // share of the parameters with |a - b| > 1e-6
+  double max = 0.0;          // largest |a - b|
+  double share_above = 0.0;  // share of the parameters with |a - b| > 1e-6
 };
 
 // Adam divides each step by the gradient's own running size, so an element whose gradient is
@@ -67,8 +67,8 @@ void CheckSameMath(const AgentConfig& config, int updates, double param_toleranc
     CHECK(ours.grad_norm == Approx(reference.grad_norm).epsilon(1e-4));
     CHECK(ours.target_updated == reference.target_updated);
   }
-  for (const ParamDiff& diff : {Compare(fast.online(), textbook.online()),
-                                Compare(fast.target(), textbook.target())}) {
+  for (const ParamDiff& diff :
+       {Compare(fast.online(), textbook.online()), Compare(fast.target(), textbook.target())}) {
     CHECK(diff.max < param_tolerance);
     CHECK(diff.share_above < 1e-3);
   }

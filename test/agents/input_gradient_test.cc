@@ -38,8 +38,8 @@ void CheckAgainstAutograd(const AgentConfig& config) {
     const torch::Tensor x =
         torch::from_blob(obs.data(), {1, kObs}, torch::kFloat).clone().requires_grad_(true);
     const torch::Tensor q_ref = learner.QValues(x);
-    const torch::Tensor dq = torch::from_blob(const_cast<float*>(grad_q.data()), {1, kActions},
-                                              torch::kFloat).clone();
+    const torch::Tensor dq =
+        torch::from_blob(const_cast<float*>(grad_q.data()), {1, kActions}, torch::kFloat).clone();
     const torch::Tensor grad = torch::autograd::grad({(q_ref * dq).sum()}, {x})[0];
     for (std::int64_t a = 0; a < kActions; ++a) {
       REQUIRE(q_fused[a] == Approx(q_ref[0][a].item<float>()).epsilon(1e-5).margin(1e-6));

@@ -4,7 +4,6 @@
 #include "agents/small_gemm.h"
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <string>
 #include <vector>
@@ -44,8 +43,8 @@ struct Shape {
   std::int64_t m, k, n;
 };
 
-const std::vector<Shape> kShapes = {{1, 20, 1024}, {20, 20, 64},   {20, 1024, 5}, {40, 33, 7},
-                                    {3, 1, 1},     {13, 47, 130},  {1, 1024, 9},  {20, 160, 96},
+const std::vector<Shape> kShapes = {{1, 20, 1024}, {20, 20, 64},  {20, 1024, 5}, {40, 33, 7},
+                                    {3, 1, 1},     {13, 47, 130}, {1, 1024, 9},  {20, 160, 96},
                                     {11, 16, 17},  {21, 200, 33}};
 
 TEST_CASE("GemmForward is the documented dot product on every path", "[small_gemm]") {
