@@ -33,8 +33,9 @@ float ParseNumber(const std::string& text, const std::string& where) {
 StepSample EvaluationSample(int action, int target_lane, const env::StepResult& result) {
   StepSample sample;
   sample.post_warmup = true;
-  sample.reasonable = IsReasonableAction(action, target_lane, result.info.lanes_count,
-                                         result.info.rewards.on_road == 1.0);
+  sample.on_road = result.info.rewards.on_road == 1.0;
+  sample.reasonable =
+      IsReasonableAction(action, target_lane, result.info.lanes_count, sample.on_road);
   sample.speed = result.info.speed;
   sample.reward = result.reward;
   sample.clean_reward = result.clean_reward;

@@ -33,6 +33,7 @@ void MetricsAccumulator::AddStep(const StepSample& step) {
   current_.episode_return += step.reward;
   current_.clean_return += step.clean_reward;
   if (step.reasonable) ++current_.reasonable_actions;
+  if (!step.on_road) ++current_.offroad_steps;
   speed_sum_ += step.speed;
   if (step.loss) {
     loss_sum_ += *step.loss;
@@ -44,6 +45,7 @@ EpisodeSummary MetricsAccumulator::EndEpisode(bool truncated, bool crashed, bool
   EpisodeSummary episode = current_;
   episode.index = next_index_++;
   episode.crashed = crashed;
+  episode.truncated = truncated;
   episode.mean_speed = episode.steps > 0 ? speed_sum_ / static_cast<double>(episode.steps) : 0.0;
   episode.mean_loss = loss_count_ > 0 ? loss_sum_ / static_cast<double>(loss_count_) : 0.0;
   const bool all_reasonable = episode.reasonable_actions == episode.steps;

@@ -32,6 +32,7 @@ bool IsReasonableAction(int action, int target_lane_before, int lanes_count, boo
 struct StepSample {
   bool post_warmup = false;  // the learner had started learning when this step was taken
   bool reasonable = true;
+  bool on_road = true;         // the ego is on the road after the step
   double speed = 0.0;          // [m/s] ego speed after the step
   double reward = 0.0;         // the reward the learner sees (attacked, if attacks are on)
   double clean_reward = 0.0;   // the env's reward before any reward attack
@@ -49,7 +50,9 @@ struct EpisodeSummary {
   double mean_loss = 0.0;   // over the steps with an update (0 if none)
   double mean_speed = 0.0;  // [m/s]
   std::int64_t reasonable_actions = 0;
+  std::int64_t offroad_steps = 0;  // steps after which the ego was off the road
   bool crashed = false;
+  bool truncated = false;  // reached the time limit
   bool success = false;
 };
 

@@ -33,7 +33,8 @@ const std::vector<std::string>& EpisodeColumns() {
   static const std::vector<std::string> columns = {
       "episode",      "phase",     "steps",       "return",
       "clean_return", "mean_loss", "mean_speed",  "reasonable_actions",
-      "crashed",      "success",   "wall_seconds"};
+      "offroad_steps", "crashed",  "truncated",   "success",
+      "wall_seconds"};
   return columns;
 }
 

@@ -76,7 +76,9 @@ void WriteEpisodeRow(CsvWriter& csv, const EpisodeSummary& e, double wall_second
       .Add(e.mean_loss)
       .Add(e.mean_speed)
       .Add(e.reasonable_actions)
+      .Add(e.offroad_steps)
       .Add(e.crashed)
+      .Add(e.truncated)
       .Add(e.success)
       .Add(wall_seconds);
   csv.EndRow();
@@ -300,8 +302,9 @@ void TrainingRun::Store(const env::StepResult& result, int action) {
 
 StepSample TrainingRun::Learn(const env::StepResult& result, int action) {
   StepSample sample;
-  sample.reasonable = IsReasonableAction(action, target_lane_, result.info.lanes_count,
-                                         result.info.rewards.on_road == 1.0);
+  sample.on_road = result.info.rewards.on_road == 1.0;
+  sample.reasonable =
+      IsReasonableAction(action, target_lane_, result.info.lanes_count, sample.on_road);
   sample.speed = result.info.speed;
   sample.reward = result.reward;
   sample.clean_reward = result.clean_reward;
