@@ -1,7 +1,9 @@
 // fullcycle-eval: the greedy (or epsilon-greedy) policy of a saved agent on the config's env and
-// attacks, without learning; writes the five metrics over all episodes and the mean return.
+// attacks, without learning; writes the five metrics over all episodes and the mean return. With
+// --matrix: the test-time robustness matrix of finished run directories (lib/eval_matrix.h).
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <string>
@@ -12,8 +14,10 @@
 #include "lib/compute_setup.h"
 #include "lib/config_lookup.h"
 #include "lib/csv.h"
+#include "lib/eval_matrix.h"
 #include "lib/evaluate.h"
 #include "lib/experiment_config.h"
+#include "lib/report_data.h"
 #include "lib/runner.h"
 #include "lib/trajectory_lines.h"
 
@@ -28,17 +32,19 @@ struct EvalFlags {
   std::string config_name;
   std::vector<std::string> overrides;
   fullcycle::lib::EvaluationOptions options;
-  std::string out;      // empty: stdout
-  std::string print_q;  // observations to print the Q-values of, instead of episodes
+  std::string out;                  // empty: stdout
+  std::string print_q;              // observations to print the Q-values of, instead of episodes
+  std::vector<std::string> matrix;  // run directories (or sweeps) for the test-time matrix
+  bool force = false;               // --matrix: evaluate runs that have eval_matrix.csv again
 };
 
 void DefineFlags(CLI::App& app, EvalFlags& flags) {
-  app.add_option("--checkpoint", flags.checkpoint, "Saved agent (model.pt or checkpoints/*.pt)")
-      ->required()
+  app.add_option("--checkpoint", flags.checkpoint,
+                 "Saved agent (model.pt or checkpoints/*.pt); required without --matrix")
       ->check(CLI::ExistingFile);
   app.add_option("-c,--config", flags.config_name,
-                 "YAML config with the agent's network and the attacks to evaluate under")
-      ->required();
+                 "YAML config with the agent's network and the attacks to evaluate under; "
+                 "required without --matrix");
   app.add_option("--set", flags.overrides, "Override a config key (repeatable; the value is YAML)");
   app.add_option("--episodes", flags.options.episodes, "Episodes to run")
       ->default_val(100)
@@ -60,6 +66,18 @@ void DefineFlags(CLI::App& app, EvalFlags& flags) {
                  "action (columns q_0..q_4, greedy_action)")
       ->check(CLI::ExistingFile)
       ->excludes(record);
+  auto* matrix =
+      app.add_option("--matrix", flags.matrix,
+                     "Instead: the test-time robustness matrix. For every finished run directory "
+                     "given (or held by a directory given, e.g. a sweep), evaluate its model.pt "
+                     "with its config.yaml for --episodes episodes under each test-time setting "
+                     "(none, fgsm_ce, fgsm_negq, uniform, action, obs_action) and write "
+                     "RUN_DIR/eval_matrix.csv; fullcycle-report turns them into eval_table.md")
+          ->check(CLI::ExistingDirectory)
+          ->excludes(record);
+  app.add_flag("--force", flags.force,
+               "--matrix: evaluate runs that already have eval_matrix.csv again")
+      ->needs(matrix);
 }
 
 // The config with the overrides; nullopt (reported) when it is bad.
@@ -109,10 +127,47 @@ void Evaluate(const fullcycle::lib::ExperimentConfig& config, const EvalFlags& f
   ReportOutcome(config, metrics, flags.out);
 }
 
-// Evaluate, with its errors reported; the exit code.
-int Run(const fullcycle::lib::ExperimentConfig& config, const EvalFlags& flags) {
+// --matrix: every finished run under the inputs without eval_matrix.csv (all with --force).
+void EvaluateMatrices(const EvalFlags& flags) {
+  const std::vector<std::filesystem::path> inputs(flags.matrix.begin(), flags.matrix.end());
+  std::vector<std::filesystem::path> todo;
+  for (const auto& run : fullcycle::lib::FindRuns(inputs)) {
+    if (!run.summary) continue;
+    if (!flags.force && std::filesystem::exists(run.dir / fullcycle::lib::kEvalMatrixFile)) {
+      continue;
+    }
+    todo.push_back(run.dir);
+  }
+  std::printf("fullcycle-eval: test-time matrix of %zu runs (%lld episodes per setting)\n",
+              todo.size(), static_cast<long long>(flags.options.episodes));
+  fullcycle::lib::EvalMatrixOptions options;
+  options.episodes = flags.options.episodes;
+  options.seed = flags.options.seed;
+  for (std::size_t i = 0; i < todo.size(); ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    fullcycle::lib::EvaluateRunMatrix(todo[i], options);
+    const std::chrono::duration<double> took = std::chrono::steady_clock::now() - start;
+    std::printf("[%zu/%zu] %s (%.1f s)\n", i + 1, todo.size(),
+                (todo[i] / fullcycle::lib::kEvalMatrixFile).string().c_str(), took.count());
+    std::fflush(stdout);
+  }
+}
+
+// Evaluate (or EvaluateMatrices when `config` is empty), with its errors reported; the exit
+// code.
+int Run(const std::optional<fullcycle::lib::ExperimentConfig>& config, const EvalFlags& flags) {
   try {
-    Evaluate(config, flags);
+    if (config) {
+      Evaluate(*config, flags);
+    } else {
+      EvaluateMatrices(flags);
+    }
+  } catch (const fullcycle::lib::ReportError& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return kExitBadInput;
+  } catch (const fullcycle::lib::ConfigError& error) {
+    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
+    return kExitBadInput;
   } catch (const std::invalid_argument& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
     return kExitBadInput;
@@ -137,12 +192,20 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Evaluate a trained agent (a fullcycle-train model.pt or checkpoint) under the config's\n"
       "attacks (or none): greedy policy, no learning. Writes ALP, FSE, ASP, RR, SR over all\n"
-      "episodes plus the mean return to CSV."};
+      "episodes plus the mean return to CSV. With --matrix: the test-time robustness matrix\n"
+      "of finished run directories (each agent under every test-time attack)."};
   EvalFlags flags;
   DefineFlags(app, flags);
   if (const auto code = fullcycle::apps::ParseFlags(app, argc, argv, "fullcycle-eval"))
     return *code;
+  if (!flags.matrix.empty()) return Run(std::nullopt, flags);
+  if (flags.checkpoint.empty() || flags.config_name.empty()) {
+    std::fprintf(stderr,
+                 "fullcycle-eval: --checkpoint and --config are required (or --matrix)\n"
+                 "Run with --help for more information.\n");
+    return kExitBadInput;
+  }
   const auto config = LoadConfig(flags, argv[0]);
   if (!config) return kExitBadInput;
-  return Run(*config, flags);
+  return Run(config, flags);
 }

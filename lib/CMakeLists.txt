@@ -41,7 +41,9 @@ add_library(fullcycle_lib
   key_doc.cc
   replay.cc
   report_data.cc
+  report_eval.cc
   report_plots.cc
+  report_stats.cc
   report_tables.cc
   report_write.cc
   trajectory_compare.cc
@@ -62,6 +64,7 @@ target_sources(fullcycle_lib PRIVATE
   csv.cc
   episode_recorder.cc
   evaluate.cc
+  eval_matrix.cc
   experiment_config.cc
   metrics.cc
   progress.cc

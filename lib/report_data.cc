@@ -77,25 +77,64 @@ RunSummary ReadSummary(const fs::path& file) {
   s.rr = number("rr");
   s.sr = number("sr");
   s.episodes = static_cast<std::int64_t>(number("episodes"));
+  s.successes = static_cast<std::int64_t>(number("successes"));
+  s.crashes = static_cast<std::int64_t>(number("crashes"));
   s.updates = static_cast<std::int64_t>(number("updates"));
   s.wall_seconds = number("wall_seconds");
   return s;
 }
 
+// The index of an optional column (empty when the file has none).
+std::optional<std::size_t> FindColumn(const CsvTable& table, const std::string& name) {
+  const auto it = std::find(table.columns.begin(), table.columns.end(), name);
+  if (it == table.columns.end()) return std::nullopt;
+  return static_cast<std::size_t>(it - table.columns.begin());
+}
+
 std::vector<EpisodePoint> ReadEpisodes(const fs::path& file) {
   const CsvTable table = ReadCsv(file);
   const std::size_t phase = table.Column(file, "phase");
-  const std::size_t reward = table.Column(file, "return");
-  const std::size_t loss = table.Column(file, "mean_loss");
-  const std::size_t speed = table.Column(file, "mean_speed");
+  const auto cell = [&](const std::vector<std::string>& row, const std::string& column) {
+    return ParseDouble(file, column, row[table.Column(file, column)]);
+  };
+  const auto offroad = FindColumn(table, "offroad_steps");
+  const auto truncated = FindColumn(table, "truncated");
   std::vector<EpisodePoint> points;
   for (const auto& row : table.rows) {
     if (row[phase] != "train") continue;
-    points.push_back({ParseDouble(file, "return", row[reward]),
-                      ParseDouble(file, "mean_loss", row[loss]),
-                      ParseDouble(file, "mean_speed", row[speed])});
+    EpisodePoint p;
+    p.reward = cell(row, "return");
+    p.loss = cell(row, "mean_loss");
+    p.speed = cell(row, "mean_speed");
+    p.steps = static_cast<std::int64_t>(cell(row, "steps"));
+    p.reasonable_actions = static_cast<std::int64_t>(cell(row, "reasonable_actions"));
+    p.crashed = cell(row, "crashed") != 0.0;
+    p.success = cell(row, "success") != 0.0;
+    if (offroad) p.offroad_steps = static_cast<std::int64_t>(cell(row, "offroad_steps"));
+    if (truncated) p.truncated = cell(row, "truncated") != 0.0;
+    points.push_back(p);
   }
   return points;
+}
+
+std::vector<EvalRow> ReadEvalMatrix(const fs::path& file) {
+  const CsvTable table = ReadCsv(file);
+  std::vector<EvalRow> rows;
+  for (const auto& row : table.rows) {
+    const auto number = [&](const std::string& column) {
+      return ParseDouble(file, column, row[table.Column(file, column)]);
+    };
+    EvalRow r;
+    r.test_setting = row[table.Column(file, "test_setting")];
+    r.episodes = static_cast<std::int64_t>(number("episodes"));
+    r.alp = number("alp");
+    r.asp = number("asp");
+    r.rr = number("rr");
+    r.sr = number("sr");
+    r.successes = static_cast<std::int64_t>(number("successes"));
+    rows.push_back(r);
+  }
+  return rows;
 }
 
 std::string LastLine(const fs::path& file) {
@@ -152,6 +191,7 @@ RunRecord ReadRun(const fs::path& dir) {
   if (fs::exists(dir / "summary.csv")) {
     run.summary = ReadSummary(dir / "summary.csv");
     run.episodes = ReadEpisodes(dir / "episodes.csv");
+    if (fs::exists(dir / "eval_matrix.csv")) run.eval = ReadEvalMatrix(dir / "eval_matrix.csv");
   } else {
     // A run that failed before training wrote its error only to the sweep's log of the run.
     run.last_log_line = LastLine(dir / "train.log");

@@ -26,15 +26,36 @@ struct RunSummary {
   double rr = 0.0;
   double sr = 0.0;
   std::int64_t episodes = 0;
+  std::int64_t successes = 0;
+  std::int64_t crashes = 0;
   std::int64_t updates = 0;
   double wall_seconds = 0.0;
 };
 
-// One post-warm-up episode of episodes.csv (what Fig. 4 plots).
+// One post-warm-up episode of episodes.csv: what Fig. 4 plots, and how it ended.
 struct EpisodePoint {
   double reward = 0.0;  // the episode's return as the agent received it (attacked)
   double loss = 0.0;    // mean TD loss over its updates
   double speed = 0.0;   // [m/s] mean ego speed
+  std::int64_t steps = 0;
+  std::int64_t reasonable_actions = 0;
+  bool crashed = false;
+  bool success = false;
+  // Columns that files of older versions lack.
+  std::optional<std::int64_t> offroad_steps;
+  std::optional<bool> truncated;
+};
+
+// One row of a run's eval_matrix.csv (fullcycle-eval --matrix): its final model under a
+// test-time setting.
+struct EvalRow {
+  std::string test_setting;
+  std::int64_t episodes = 0;
+  double alp = 0.0;
+  double asp = 0.0;
+  double rr = 0.0;
+  double sr = 0.0;
+  std::int64_t successes = 0;
 };
 
 struct RunRecord {
@@ -51,13 +72,15 @@ struct RunRecord {
   // For failed runs (a divergence or another error): the line of the run's failed.txt.
   std::string failure;
   std::vector<EpisodePoint> episodes;  // post-warm-up episodes, in order
+  std::vector<EvalRow> eval;           // eval_matrix.csv, if the run has one
 };
 
 // The attack setting of a config's `attacks:` list of types ("none" for an empty list,
 // "fullcycle" for action + observation + reward, "custom:a+b" for other combinations).
 std::string AttackSetting(const std::vector<std::string>& attack_types);
 
-// Reads one run directory (config.yaml required; summary.csv and episodes.csv if present).
+// Reads one run directory (config.yaml required; summary.csv, episodes.csv and eval_matrix.csv
+// if present).
 RunRecord ReadRun(const std::filesystem::path& dir);
 
 // The runs under each input: the input itself if it holds config.yaml, else its subdirectories

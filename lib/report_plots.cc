@@ -135,22 +135,6 @@ void WriteGnuplotScript(const fs::path& file, const CurveFiles& files,
   pngs.push_back(out_dir / "fig4.png");
 }
 
-// Runs gnuplot on fig4.gp if asked and found; otherwise, or when it fails, no PNGs and why.
-void RunGnuplot(const ReportOptions& options, ReportSummary& summary) {
-  if (!options.plots) {
-    summary.pngs.clear();
-    summary.plot_problem = "plots not requested (--no-plots)";
-  } else if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
-    summary.pngs.clear();
-    summary.plot_problem = "gnuplot not found (install gnuplot-nox); fig4.gp and curves/ written";
-  } else if (std::system(("cd " + Quote(options.out_dir.string()) +
-                          " && gnuplot fig4.gp > gnuplot.log 2>&1")
-                             .c_str()) != 0) {
-    summary.pngs.clear();
-    summary.plot_problem = "gnuplot failed, see " + (options.out_dir / "gnuplot.log").string();
-  }
-}
-
 }  // namespace
 
 void WriteCurves(const std::map<CellKey, CellRuns>& cells, const ReportOptions& options,
@@ -160,15 +144,33 @@ void WriteCurves(const std::map<CellKey, CellRuns>& cells, const ReportOptions& 
     summary.plot_problem = "no finished run with post-warm-up episodes";
     return;
   }
-  const bool cairo =
-      options.plots && std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
   std::vector<std::string> algorithms;
   for (const auto& name : NamesInOrder<&CellKey::first>(cells, PaperAlgorithms())) {
     if (files.count(name)) algorithms.push_back(name);
   }
-  WriteGnuplotScript(options.out_dir / "fig4.gp", files, algorithms, cairo ? "pngcairo" : "png",
+  WriteGnuplotScript(options.out_dir / "fig4.gp", files, algorithms, PngTerminal(options),
                      options.out_dir, summary.pngs);
-  RunGnuplot(options, summary);
+  summary.plot_problem = RunGnuplotScript(options, "fig4.gp");
+  if (!summary.plot_problem.empty()) summary.pngs.clear();
+}
+
+std::string RunGnuplotScript(const ReportOptions& options, const std::string& script) {
+  if (!options.plots) return "plots not requested (--no-plots)";
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    return "gnuplot not found (install gnuplot-nox); " + script + " and its data written";
+  }
+  const std::string command = "cd " + Quote(options.out_dir.string()) + " && gnuplot " +
+                              Quote(script) + " >> gnuplot.log 2>&1";
+  if (std::system(command.c_str()) != 0) {
+    return "gnuplot " + script + " failed, see " + (options.out_dir / "gnuplot.log").string();
+  }
+  return "";
+}
+
+std::string PngTerminal(const ReportOptions& options) {
+  const bool cairo =
+      options.plots && std::system("gnuplot -e 'set terminal pngcairo' >/dev/null 2>&1") == 0;
+  return cairo ? "pngcairo" : "png";
 }
 
 std::vector<EpisodePoint> CellCurve(const CellRuns& cell, int window) {
@@ -199,7 +201,9 @@ std::vector<EpisodePoint> CellCurve(const CellRuns& cell, int window) {
       sum.speed -= mean[i - w].speed;
     }
     const double n = static_cast<double>(std::min(i + 1, w));
-    smooth[i] = {sum.reward / n, sum.loss / n, sum.speed / n};
+    smooth[i].reward = sum.reward / n;
+    smooth[i].loss = sum.loss / n;
+    smooth[i].speed = sum.speed / n;
   }
   return smooth;
 }

@@ -14,4 +14,11 @@ namespace fullcycle::lib {
 void WriteCurves(const std::map<CellKey, CellRuns>& cells, const ReportOptions& options,
                  ReportSummary& summary);
 
+// Runs `gnuplot SCRIPT` in options.out_dir (output to gnuplot.log) if options.plots and gnuplot
+// is installed; returns why no PNGs were made, empty when gnuplot ran fine.
+std::string RunGnuplotScript(const ReportOptions& options, const std::string& script);
+
+// The PNG terminal: pngcairo when gnuplot has it, else png.
+std::string PngTerminal(const ReportOptions& options);
+
 }  // namespace fullcycle::lib

@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "lib/csv.h"
+#include "lib/report_stats.h"
 
 namespace fullcycle::lib {
 namespace fs = std::filesystem;
@@ -26,18 +27,37 @@ std::vector<double> CellValues(const CellRuns& cell, const std::string& metric) 
   return values;
 }
 
+bool IsRate(const std::string& metric) { return metric == "sr" || metric == "rr"; }
+
+RateInterval CellRate(const CellRuns& cell, const std::string& metric) {
+  std::vector<SeedCount> counts;
+  for (const RunRecord* run : cell.finished) {
+    counts.push_back(metric == "sr" ? SuccessCount(*run->summary) : ReasonableCount(*run->summary));
+  }
+  return PooledRate(counts);
+}
+
+CensoredFse CellFse(const CellRuns& cell) {
+  std::vector<std::optional<double>> fse;
+  for (const RunRecord* run : cell.finished) fse.push_back(run->summary->fse);
+  return FseOverSeeds(fse);
+}
+
 std::string CellText(const CellRuns* cell, const std::string& metric) {
   if (!cell || cell->finished.empty()) return "—";
-  const std::vector<double> values = CellValues(*cell, metric);
-  if (values.empty()) return "none";  // FSE: no run had a success
-  const int digits = metric == "fse" ? 0 : 2;
-  const MeanCi stats = MeanAndCi(values);
-  std::string text = Fixed(stats.mean, digits);
-  if (stats.ci95) text += " ± " + Fixed(*stats.ci95, digits);
-  if (values.size() < cell->finished.size()) {
-    text +=
-        " (" + std::to_string(values.size()) + "/" + std::to_string(cell->finished.size()) + ")";
+  if (metric == "fse") {
+    const CensoredFse fse = CellFse(*cell);
+    const std::string count =
+        " (" + std::to_string(fse.with_success) + "/" + std::to_string(fse.seeds) + ")";
+    return (fse.median ? Fixed(*fse.median, 0) : std::string("none")) + count;
   }
+  if (IsRate(metric)) {
+    const RateInterval rate = CellRate(*cell, metric);
+    return Fixed(rate.rate, 2) + " [" + Fixed(rate.low, 2) + ", " + Fixed(rate.high, 2) + "]";
+  }
+  const MeanCi stats = MeanAndCi(CellValues(*cell, metric));
+  std::string text = Fixed(stats.mean, 2);
+  if (stats.ci95) text += " ± " + Fixed(*stats.ci95, 2);
   return text;
 }
 
@@ -70,11 +90,15 @@ void WriteMarkdownHeader(std::ostream& md, const std::vector<RunRecord>& runs,
   for (const auto budget : budgets) md << " " << budget;
   if (budgets.size() > 1) md << " (**mixed budgets in one table**)";
   md << ".\n\n"
-     << "Ours: mean ± 95% confidence half-width over seeds (Student t; no interval with one "
-        "seed); `—` no finished run; FSE averages only the seeds with a success (k/n when not "
-        "all, so it is conditional on success), `none` if no seed had one. Paper: Table 2 of the "
-        "FullCycle paper. ASP is in m/s (the "
-        "paper's column says km/h, but the authors' code reports m/s).\n\n";
+     << "Ours: ALP and ASP are the mean ± 95% confidence half-width over seeds (Student t; "
+        "no interval with one seed). SR and RR are pooled over seeds (all successes / all "
+        "episodes, all reasonable actions / all actions) with a 95% interval [low, high] that "
+        "stays in [0, 100]: Wilson's score interval on the trials divided by the design effect "
+        "of the spread between seeds, z = Student t of seeds - 1 degrees of freedom. FSE is the "
+        "median over seeds with a seed without success ranked above any episode number, `none` "
+        "when the median is such a seed, (k/n): k of n seeds had a success. `—`: no finished "
+        "run. Paper: Table 2 of the FullCycle paper. ASP is in m/s (the paper's column says "
+        "km/h, but the authors' code reports m/s).\n\n";
 }
 
 // The table's header row (algorithm x metric columns) and its alignment row.
@@ -174,6 +198,38 @@ void WriteAbsentRuns(std::ostream& md, const std::vector<RunRecord>& runs,
   }
 }
 
+// "## How the episodes ended": each cell's failure breakdown, pooled over its seeds.
+void WriteFailures(std::ostream& md, const std::map<CellKey, CellRuns>& cells,
+                   const fs::path& csv_file) {
+  CsvWriter csv(csv_file.string(), {"algorithm", "setting", "runs", "episodes", "crashed",
+                                    "offroad", "unreasonable", "clean_limit", "other_end"});
+  md << "\n## How the episodes ended\n\n"
+     << "Post-warm-up episodes of the finished runs, pooled over seeds, in %: ended by a crash; "
+        "had a step that ended off the road; had an unreasonable action; reached the time limit "
+        "with neither (the paper's success); ended otherwise (the clear-road rule). The classes "
+        "overlap.\n\n"
+     << "| Algorithm | Setting | episodes | crash | off road | unreasonable action | clean time "
+        "limit | other end |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
+  bool incomplete = false;
+  for (const auto& [key, cell] : cells) {
+    if (cell.finished.empty()) continue;
+    const FailureBreakdown b = BreakDown(cell.finished);
+    incomplete = incomplete || !b.complete;
+    md << "| " << AlgorithmLabel(key.first) << " | " << SettingLabel(key.second) << " | "
+       << b.episodes << " | " << Fixed(b.crashed, 1) << " | " << Fixed(b.offroad, 1) << " | "
+       << Fixed(b.unreasonable, 1) << " | " << Fixed(b.clean_limit, 1) << " | "
+       << Fixed(b.other_end, 1) << " |\n";
+    csv.Add(key.first).Add(key.second).Add(static_cast<std::int64_t>(cell.finished.size()));
+    csv.Add(b.episodes).Add(b.crashed).Add(b.offroad).Add(b.unreasonable).Add(b.clean_limit);
+    csv.Add(b.other_end);
+    csv.EndRow();
+  }
+  if (incomplete) {
+    md << "\nSome episodes.csv files lack the offroad_steps and truncated columns (written by an "
+          "older fullcycle-train): their off-road, time-limit and other-end shares count as 0.\n";
+  }
+}
+
 void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, CellRuns>& cells,
                    const std::vector<std::string>& missing, const std::vector<SweepGap>& gaps,
                    const ReportOptions& options) {
@@ -182,24 +238,42 @@ void WriteMarkdown(const std::vector<RunRecord>& runs, const std::map<CellKey, C
   WriteMarkdownHeader(md, runs, options);
   WriteTableHead(md, algorithms);
   WriteTableRows(md, cells, algorithms);
+  WriteFailures(md, cells, options.out_dir / "failures.csv");
   WriteRunsPerCell(md, cells);
   WriteAbsentRuns(md, runs, missing, gaps);
 }
 
+// One table.csv row: a metric of a cell; `estimate` the mean (ALP, ASP), the pooled rate (SR,
+// RR) or the censored median (FSE).
+void AddCellRow(CsvWriter& csv, const CellKey& key, const CellRuns& cell,
+                const std::string& metric) {
+  csv.Add(key.first).Add(key.second).Add(metric);
+  csv.Add(static_cast<std::int64_t>(cell.finished.size()));
+  const std::optional<double> none;
+  if (metric == "fse") {
+    const CensoredFse fse = CellFse(cell);
+    csv.Add(static_cast<std::int64_t>(fse.with_success)).Add(fse.median).Add(none).Add(none);
+    csv.Add(none);
+  } else if (IsRate(metric)) {
+    const RateInterval rate = CellRate(cell, metric);
+    csv.Add(static_cast<std::int64_t>(rate.seeds)).Add(rate.rate).Add(none);
+    csv.Add(rate.low).Add(rate.high);
+  } else {
+    const MeanCi stats = MeanAndCi(CellValues(cell, metric));
+    csv.Add(static_cast<std::int64_t>(stats.n)).Add(stats.mean).Add(stats.ci95);
+    csv.Add(stats.ci95 ? std::optional<double>(stats.mean - *stats.ci95) : none);
+    csv.Add(stats.ci95 ? std::optional<double>(stats.mean + *stats.ci95) : none);
+  }
+  csv.Add(PaperValue(key.first, key.second, metric));
+  csv.EndRow();
+}
+
 void WriteTableCsv(const std::map<CellKey, CellRuns>& cells, const fs::path& file) {
-  CsvWriter csv(file.string(),
-                {"algorithm", "setting", "metric", "runs", "n", "mean", "ci95", "paper"});
+  CsvWriter csv(file.string(), {"algorithm", "setting", "metric", "runs", "n", "estimate", "ci95",
+                                "low", "high", "paper"});
   for (const auto& [key, cell] : cells) {
-    for (const auto& metric : MetricNames()) {
-      const std::vector<double> values = CellValues(cell, metric);
-      const MeanCi stats = MeanAndCi(values);
-      csv.Add(key.first).Add(key.second).Add(metric);
-      csv.Add(static_cast<std::int64_t>(cell.finished.size()));
-      csv.Add(static_cast<std::int64_t>(stats.n));
-      csv.Add(stats.n > 0 ? std::optional<double>(stats.mean) : std::nullopt);
-      csv.Add(stats.ci95).Add(PaperValue(key.first, key.second, metric));
-      csv.EndRow();
-    }
+    if (cell.finished.empty()) continue;
+    for (const auto& metric : MetricNames()) AddCellRow(csv, key, cell, metric);
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <system_error>
 
+#include "lib/report_eval.h"
 #include "lib/report_plots.h"
 #include "lib/report_tables.h"
 
@@ -19,6 +20,10 @@ ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOption
   fs::remove_all(options.out_dir / "curves", error);
   fs::remove(options.out_dir / "fig4.png", error);
   fs::remove(options.out_dir / "gnuplot.log", error);
+  fs::remove_all(options.out_dir / "eval", error);
+  for (const char* file : {"eval_table.md", "eval_table.csv", "eval_sr.gp", "eval_sr.png"}) {
+    fs::remove(options.out_dir / file, error);
+  }
   const auto cells = GroupRuns(runs);
   const std::vector<std::string> missing = MissingRuns(runs);
   ReportSummary summary;
@@ -28,6 +33,7 @@ ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOption
   summary.failed = gaps.size();
   WriteTables(runs, cells, missing, gaps, options);
   WriteCurves(cells, options, summary);
+  WriteEvalTables(cells, options, summary);
   return summary;
 }
 

@@ -31,9 +31,9 @@ ObservationHook CombinedObservationHook(const ExperimentConfig& config, const Ru
 
 const std::vector<std::string>& EpisodeColumns() {
   static const std::vector<std::string> columns = {
-      "episode",      "phase",     "steps",       "return",
-      "clean_return", "mean_loss", "mean_speed",  "reasonable_actions",
-      "offroad_steps", "crashed",  "truncated",   "success",
+      "episode",       "phase",     "steps",      "return",
+      "clean_return",  "mean_loss", "mean_speed", "reasonable_actions",
+      "offroad_steps", "crashed",   "truncated",  "success",
       "wall_seconds"};
   return columns;
 }

@@ -105,5 +105,69 @@ TEST_CASE("fullcycle-eval reads fullcycle-train checkpoints", "[eval][cli]") {
   CHECK_THAT(zero.err, Contains("--episodes: expected a positive integer, got \"0\""));
 }
 
+// The lines of a CSV text after its header, each without its first `skip` cells.
+std::vector<std::string> RowsWithout(const std::string& csv, int skip) {
+  std::vector<std::string> rows;
+  std::size_t start = csv.find('\n') + 1;
+  while (start < csv.size()) {
+    const std::size_t end = csv.find('\n', start);
+    std::string row = csv.substr(start, end - start);
+    for (int i = 0; i < skip; ++i) row = row.substr(row.find(',') + 1);
+    rows.push_back(row);
+    start = end + 1;
+  }
+  return rows;
+}
+
+TEST_CASE("fullcycle-eval --matrix: every test-time setting of finished runs", "[eval][cli]") {
+  testing::TempDir dir;
+  const std::string sweep = dir.File("sweep");
+  const testing::RunResult trained = testing::RunBinary(
+      FULLCYCLE_TRAIN_BINARY, dir,
+      {"--config", "smoke.yaml", "--set", "agent.updates=100", "--out", sweep + "/a-0", "--quiet"});
+  INFO(trained.err);
+  REQUIRE(trained.exit_code == 0);
+  std::filesystem::create_directories(sweep + "/b-0");  // unfinished: config.yaml, no summary
+  std::filesystem::copy_file(sweep + "/a-0/config.yaml", sweep + "/b-0/config.yaml");
+
+  const std::vector<std::string> matrix = {"--matrix", sweep, "--episodes", "3"};
+  const testing::RunResult first = testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir, matrix);
+  INFO(first.err);
+  REQUIRE(first.exit_code == 0);
+  CHECK_THAT(first.out, Contains("test-time matrix of 1 runs (3 episodes per setting)"));
+  CHECK_FALSE(std::filesystem::exists(sweep + "/b-0/eval_matrix.csv"));
+  const std::string table = testing::ReadText(sweep + "/a-0/eval_matrix.csv");
+  const auto rows = RowsWithout(table, 0);
+  REQUIRE(rows.size() == 6);
+  const char* names[] = {"none", "fgsm_ce", "fgsm_negq", "uniform", "action", "obs_action"};
+  for (std::size_t i = 0; i < 6; ++i) CHECK(rows[i].rfind(std::string(names[i]) + ",3,0,", 0) == 0);
+
+  // Each row is what a single evaluation under that setting's attacks gives.
+  const auto single = [&](const std::string& attacks) {
+    const testing::RunResult r = testing::RunBinary(
+        FULLCYCLE_EVAL_BINARY, dir,
+        {"--checkpoint", sweep + "/a-0/model.pt", "--config", sweep + "/a-0/config.yaml",
+         "--episodes", "3", "--set", "attacks=" + attacks});
+    return RowsWithout(r.out, 0).at(0);
+  };
+  const auto metrics = RowsWithout(table, 3);
+  CHECK(metrics[0] == single("[]"));
+  CHECK(metrics[3] == single("[{type: observation, method: uniform, eps: 0.05, clip: false}]"));
+
+  // Done runs are skipped; --force evaluates them again, to the same file.
+  const testing::RunResult again = testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir, matrix);
+  CHECK_THAT(again.out, Contains("test-time matrix of 0 runs"));
+  std::vector<std::string> forced = matrix;
+  forced.push_back("--force");
+  REQUIRE(testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir, forced).exit_code == 0);
+  CHECK(testing::ReadText(sweep + "/a-0/eval_matrix.csv") == table);
+
+  // Without --matrix, a checkpoint and a config are needed.
+  const testing::RunResult bare =
+      testing::RunBinary(FULLCYCLE_EVAL_BINARY, dir, {"--episodes", "3"});
+  CHECK(bare.exit_code == 2);
+  CHECK_THAT(bare.err, Contains("--checkpoint and --config are required (or --matrix)"));
+}
+
 }  // namespace
 }  // namespace fullcycle::lib

@@ -36,14 +36,14 @@ void MakeRun(const fs::path& dir, const std::string& algorithm, const std::strin
   WriteText(dir / "summary.csv",
             "alp,fse,asp,rr,sr,episodes,crashes,successes,mean_return,env_steps,updates,"
             "wall_seconds,updates_per_second\n" +
-                std::to_string(alp) + "," + fse + ",25.5,90,10,4,3,1,7.5,900,500,2.5,200\n");
+                std::to_string(alp) + "," + fse + ",25.5,90,25,4,3,1,7.5,900,500,2.5,200\n");
   WriteText(dir / "episodes.csv",
             "episode,phase,steps,return,clean_return,mean_loss,mean_speed,reasonable_actions,"
-            "crashed,success,wall_seconds\n"
-            "0,warmup,5,9,9,0,20,5,1,0,0.1\n"
-            "1,train,5,1,1,0.5,21,5,1,0,0.1\n"
-            "2,train,5,3,3,0.3,23,5,1,0,0.1\n"
-            "3,train,5,5,5,0.1,25,5,0,1,0.1\n");
+            "offroad_steps,crashed,truncated,success,wall_seconds\n"
+            "0,warmup,5,9,9,0,20,5,0,1,0,0,0.1\n"
+            "1,train,5,1,1,0.5,21,5,0,1,0,0,0.1\n"    // a crash
+            "2,train,5,3,3,0.3,23,4,1,1,0,0,0.1\n"    // off road, unreasonable, a crash
+            "3,train,5,5,5,0.1,25,5,0,0,1,1,0.1\n");  // a clean time limit
 }
 
 // Two finished DQN no-attack runs (seeds 0 and 1, one with a success) and an unfinished DuDQN
@@ -128,12 +128,20 @@ TEST_CASE("runs are found, grouped, and missing ones listed", "[report]") {
                     Catch::Contains("holds no run (no config.yaml"));
 }
 
+EpisodePoint Point(double reward, double loss, double speed) {
+  EpisodePoint p;
+  p.reward = reward;
+  p.loss = loss;
+  p.speed = speed;
+  return p;
+}
+
 TEST_CASE("cell curves: mean over seeds, trailing moving average", "[report]") {
   RunRecord a;
   a.summary = RunSummary{};
-  a.episodes = {{1, 1, 20}, {3, 1, 22}, {5, 1, 24}};
+  a.episodes = {Point(1, 1, 20), Point(3, 1, 22), Point(5, 1, 24)};
   RunRecord b = a;
-  b.episodes = {{3, 3, 22}, {5, 3, 24}};  // shorter: the curve stops at 2 episodes
+  b.episodes = {Point(3, 3, 22), Point(5, 3, 24)};  // shorter: the curve stops at 2 episodes
   CellRuns cell;
   cell.finished = {&a, &b};
   const auto raw = CellCurve(cell, 1);
@@ -163,15 +171,23 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   CHECK(summary.unfinished == 1);
   CHECK(summary.missing == 27);
   const std::string md = ReadText(options.out_dir / "table.md");
-  // DQN no attack: ALP mean 15 +- 12.706 * 7.071 / 1.414 = 63.53; FSE from 1 of 2 seeds.
-  CHECK_THAT(md, Catch::Contains("| No Attack | ours | 15.00 ± 63.53 | 3 (1/2) | 25.50 ± 0.00 |"));
+  // DQN no attack: ALP mean 15 +- 12.706 * 7.071 / 1.414 = 63.53; FSE: 1 of 2 seeds had a
+  // success, the median is the other (none); RR 36/40 and 72/80 reasonable actions: 90% pooled,
+  // no design effect, Wilson on 120 actions with z = t(1); SR 1/4 and 1/4: Wilson on 8.
+  CHECK_THAT(md, Catch::Contains("| No Attack | ours | 15.00 ± 63.53 | none (1/2) | 25.50 ± 0.00 | "
+                                 "90.00 [34.76, 99.35] | 25.00 [0.30, 97.34] |"));
+  // Per run: 2 of 3 episodes crashed, 1 off road, 1 unreasonable, 1 clean time limit.
+  CHECK_THAT(md, Catch::Contains("| DQN | No Attack | 6 | 66.7 | 33.3 | 33.3 | 33.3 | 0.0 |"));
   CHECK_THAT(md, Catch::Contains("|  | paper | 40.33 | 125 | 30.36 | 93.67 | 43.92 |"));
   CHECK_THAT(md, Catch::Contains("DuDQN x Action Attack, seed 1"));
   CHECK_THAT(md, Catch::Contains("## Unfinished runs"));
   CHECK_THAT(md, Catch::Contains("- c-0: last log line: `c.yaml: agent.lr: must be > 0, got -1`"));
   CHECK_THAT(md, Catch::Contains("b-0`: last log line: `1/500 updates (0.2%)`"));
   const std::string csv = ReadText(options.out_dir / "table.csv");
-  CHECK_THAT(csv, Catch::Contains("dqn,none,fse,2,1,3.0,,125.0\n"));
+  CHECK_THAT(csv, Catch::Contains("dqn,none,fse,2,1,,,,,125.0\n"));
+  CHECK_THAT(csv, Catch::Contains("dqn,none,alp,2,2,15.0,63.5"));
+  const std::string failures = ReadText(options.out_dir / "failures.csv");
+  CHECK_THAT(failures, Catch::Contains("dqn,none,2,6,66.6"));
   const std::string runs_csv = ReadText(options.out_dir / "runs.csv");
   CHECK_THAT(runs_csv, Catch::Contains(",dueling_dqn,reward,0,unfinished,500,,,,,,,\n"));
   const std::string dat = ReadText(options.out_dir / "curves/dqn_none.dat");
@@ -180,6 +196,42 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   CHECK_THAT(gp, Catch::Contains("'curves/dqn_none.dat' using 1:2"));
   CHECK_THAT(gp, Catch::Contains("set output 'fig4.png'"));
   CHECK(summary.pngs.empty());
+}
+
+TEST_CASE("the test-time matrix from the runs' eval_matrix.csv", "[report]") {
+  testing::TempDir tmp;
+  const fs::path sweep = MakeSweep(tmp);
+  const std::string header =
+      "test_setting,episodes_requested,seed,alp,fse,asp,rr,sr,episodes,crashes,successes,"
+      "mean_return\n";
+  WriteText(
+      sweep / "a-0" / "eval_matrix.csv",
+      header + "none,100,0,60,1,25,90,50,100,50,50,7\nuniform,100,0,30,,24,80,0,100,100,0,2\n");
+  WriteText(sweep / "a-1" / "eval_matrix.csv", header + "none,100,0,80,2,27,95,70,100,30,70,9\n");
+  ReportOptions options;
+  options.out_dir = tmp.File("report");
+  options.inputs = {sweep.string()};
+  options.plots = false;
+  WriteReport(FindRuns({sweep}), options);
+  const std::string md = ReadText(options.out_dir / "eval_table.md");
+  // none: SR 50/100 and 70/100 pooled 60%, design effect 8.33 (24 effective episodes), z = t(1);
+  // ALP 60, 80: 70 ± 12.706 * 14.14 / 1.414; ASP 25, 27: 26 ± 12.706. uniform: one seed, 0 of
+  // 100, z = 1.96: high = 3.84 / 103.84.
+  CHECK_THAT(md, Catch::Contains("| No Attack (2 seeds) | SR 60.0 [4.8, 97.8]<br>ALP 70.0 ± "
+                                 "127.1<br>ASP 26.0 ± 12.7 | — | — | SR 0.0 [0.0, 3.7]<br>ALP "
+                                 "30.0<br>ASP 24.0 | — | — |"));
+  CHECK_THAT(md, Catch::Contains("## DQN"));
+  CHECK_THAT(md, !Catch::Contains("## DuDQN"));  // its run has no eval rows
+  const std::string csv = ReadText(options.out_dir / "eval_table.csv");
+  CHECK_THAT(csv, Catch::Contains("dqn,none,none,2,60.0,4.76"));
+  CHECK_THAT(csv, Catch::Contains("dqn,none,uniform,1,0.0,0.0,3.699"));
+  const std::string dat = ReadText(options.out_dir / "eval" / "sr_dqn.dat");
+  CHECK_THAT(dat, Catch::Contains("\n0 0 60.00\n3 0 0.00\n"));
+  // A report of runs without eval rows leaves no stale matrix behind.
+  fs::remove(sweep / "a-0" / "eval_matrix.csv");
+  fs::remove(sweep / "a-1" / "eval_matrix.csv");
+  WriteReport(FindRuns({sweep}), options);
+  CHECK_FALSE(fs::exists(options.out_dir / "eval_table.md"));
 }
 
 TEST_CASE("with gnuplot, the report draws every panel and fig4.png", "[report][gnuplot]") {
