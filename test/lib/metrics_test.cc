@@ -76,6 +76,27 @@ TEST_CASE("ALP, ASP, RR, SR and FSE over several episodes", "[metrics]") {
   CHECK(m.open_episode_steps() == 1);
 }
 
+TEST_CASE("an episode's off-road steps and how it ended, post-warm-up steps only", "[metrics]") {
+  MetricsAccumulator m(SuccessRule::kPaper);
+  StepSample off = Step(false);
+  off.on_road = false;
+  m.AddStep(off);  // warm-up: dropped when the episode starts to count
+  for (int i = 0; i < 4; ++i) {
+    StepSample s = Step(true, i != 1);
+    s.on_road = i != 1 && i != 2;
+    m.AddStep(s);
+  }
+  const EpisodeSummary limit = m.EndEpisode(true, false, false);
+  CHECK(limit.offroad_steps == 2);
+  CHECK(limit.truncated);
+  CHECK_FALSE(limit.crashed);
+  m.AddStep(Step(true));
+  const EpisodeSummary crash = m.EndEpisode(false, true, false);
+  CHECK(crash.offroad_steps == 0);  // reset between episodes
+  CHECK_FALSE(crash.truncated);
+  CHECK(crash.crashed);
+}
+
 TEST_CASE("FSE is empty when nothing succeeds", "[metrics]") {
   MetricsAccumulator m(SuccessRule::kPaper);
   m.AddStep(Step(true));
