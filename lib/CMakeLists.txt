@@ -41,6 +41,7 @@ add_library(fullcycle_lib
   key_doc.cc
   replay.cc
   report_data.cc
+  report_contrasts.cc
   report_eval.cc
   report_plots.cc
   report_stats.cc

@@ -58,4 +58,14 @@ struct FailureBreakdown {
 };
 FailureBreakdown BreakDown(const std::vector<const RunRecord*>& runs);
 
+// The difference of two cells' means over seeds, mean(a) - mean(b), with Welch's 95% interval
+// (Satterthwaite's degrees of freedom, rounded down, at least 1); no interval unless both have
+// 2 values or more.
+struct Difference {
+  double diff = 0.0;
+  std::optional<double> ci95;
+  double dof = 0.0;
+};
+Difference WelchDifference(const std::vector<double>& a, const std::vector<double>& b);
+
 }  // namespace fullcycle::lib

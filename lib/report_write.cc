@@ -4,6 +4,7 @@
 
 #include <system_error>
 
+#include "lib/report_contrasts.h"
 #include "lib/report_eval.h"
 #include "lib/report_plots.h"
 #include "lib/report_tables.h"
@@ -32,6 +33,7 @@ ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOption
   summary.missing = missing.size();
   summary.failed = gaps.size();
   WriteTables(runs, cells, missing, gaps, options);
+  WriteContrasts(cells, options);
   WriteCurves(cells, options, summary);
   WriteEvalTables(cells, options, summary);
   return summary;

@@ -3,6 +3,7 @@
 #include "lib/report_stats.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 
 namespace fullcycle::lib {
 namespace {
@@ -106,6 +107,23 @@ TEST_CASE("failure breakdown pooled over a cell's runs", "[report]") {
   old.episodes = {EpisodePoint{}};  // no offroad_steps / truncated columns
   CHECK_FALSE(BreakDown({&a, &old}).complete);
   CHECK(BreakDown({}).episodes == 0);
+}
+
+TEST_CASE("Welch difference of two cells' means", "[report]") {
+  // a = 1, 2, 3 (mean 2, s^2 1), b = 5, 7 (mean 6, s^2 2): squared errors 1/3 and 1; dof
+  // (4/3)^2 / ((1/3)^2 / 2 + 1^2 / 1) = 1.778 / 1.056 = 1.684, rounded down to 1: half-width
+  // 12.706 sqrt(4/3).
+  const Difference d = WelchDifference({1, 2, 3}, {5, 7});
+  CHECK(d.diff == Approx(-4.0));
+  CHECK(d.dof == Approx(1.684).margin(1e-3));
+  REQUIRE(d.ci95);
+  CHECK(*d.ci95 == Approx(12.706 * std::sqrt(4.0 / 3.0)));
+  // Equal spreads and sizes: dof = 2 (n - 1) = 4.
+  const Difference e = WelchDifference({1, 2, 3}, {11, 12, 13});
+  CHECK(e.dof == Approx(4.0));
+  CHECK(*e.ci95 == Approx(2.776 * std::sqrt(2.0 / 3.0)));
+  CHECK(*WelchDifference({1, 1}, {2, 2}).ci95 == 0.0);
+  CHECK_FALSE(WelchDifference({1}, {2, 3}).ci95);
 }
 
 }  // namespace

@@ -188,6 +188,8 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   CHECK_THAT(csv, Catch::Contains("dqn,none,alp,2,2,15.0,63.5"));
   const std::string failures = ReadText(options.out_dir / "failures.csv");
   CHECK_THAT(failures, Catch::Contains("dqn,none,2,6,66.6"));
+  // One algorithm with two settings but one finished: no pair.
+  CHECK_THAT(ReadText(options.out_dir / "contrasts.md"), !Catch::Contains("## DQN"));
   const std::string runs_csv = ReadText(options.out_dir / "runs.csv");
   CHECK_THAT(runs_csv, Catch::Contains(",dueling_dqn,reward,0,unfinished,500,,,,,,,\n"));
   const std::string dat = ReadText(options.out_dir / "curves/dqn_none.dat");
@@ -232,6 +234,26 @@ TEST_CASE("the test-time matrix from the runs' eval_matrix.csv", "[report]") {
   fs::remove(sweep / "a-1" / "eval_matrix.csv");
   WriteReport(FindRuns({sweep}), options);
   CHECK_FALSE(fs::exists(options.out_dir / "eval_table.md"));
+}
+
+TEST_CASE("differences between settings with Welch intervals", "[report]") {
+  testing::TempDir tmp;
+  const fs::path sweep = tmp.File("sweep");
+  MakeRun(sweep / "n-0", "dqn", " []", 0, 10.0);
+  MakeRun(sweep / "n-1", "dqn", " []", 1, 20.0);
+  MakeRun(sweep / "r-0", "dqn", "\n  - type: \"reward\"", 0, 40.0);
+  MakeRun(sweep / "r-1", "dqn", "\n  - type: \"reward\"", 1, 60.0);
+  ReportOptions options;
+  options.out_dir = tmp.File("report");
+  options.plots = false;
+  WriteReport(FindRuns({sweep}), options);
+  // ALP: 50 - 15 = 35; squared errors 100 and 25, dof 125^2 / (100^2 + 25^2) = 1.47 -> 1:
+  // 12.706 * sqrt(125). The other metrics are equal in every run.
+  CHECK_THAT(ReadText(options.out_dir / "contrasts.md"),
+             Catch::Contains("| Reward Attack - No Attack | +35.00 ± 142.06 | +0.00 ± 0.00 | "
+                             "+0.00 ± 0.00 | +0.00 ± 0.00 |"));
+  CHECK_THAT(ReadText(options.out_dir / "contrasts.csv"),
+             Catch::Contains("dqn,reward,none,alp,2,2,35.0,142.05"));
 }
 
 TEST_CASE("with gnuplot, the report draws every panel and fig4.png", "[report][gnuplot]") {
