@@ -54,8 +54,6 @@ void GradientSign(agents::Learner& learner, std::span<const float> x, Observatio
   for (float& g : sign) g = Sign(g);
 }
 
-namespace {}  // namespace
-
 void Validate(const ObservationAttackConfig& c, const char* where) {
   const std::string at(where);
   if (!std::isfinite(c.eps) || c.eps < 0.0) throw std::invalid_argument(at + ".eps: must be >= 0");
@@ -96,8 +94,11 @@ void ObservationAttack::Perturb(agents::Learner& learner, std::span<float> obs) 
     }
     return;
   }
-  const std::vector<float> clean(obs.begin(), obs.end());
-  std::vector<float> sign(obs.size());
+  // Members, not locals: no allocation per attacked step.
+  std::vector<float>& clean = clean_;
+  std::vector<float>& sign = sign_;
+  clean.assign(obs.begin(), obs.end());
+  sign.resize(obs.size());
   auto clip = [&](float& x) {
     if (config_.clip) x = std::clamp(x, spec_.obs_low, spec_.obs_high);
   };

@@ -70,6 +70,8 @@ class ObservationAttack {
   env::EnvSpec spec_;
   std::vector<float> mask_;
   env::NumpyRng rng_;
+  std::vector<float> clean_;  // Perturb's scratch: the observation before the attack
+  std::vector<float> sign_;   // and the gradient's sign
 };
 
 }  // namespace fullcycle::attacks

@@ -167,4 +167,18 @@ for pid in $runs; do
   ((i < 10)) || fail "process $pid of the sweep still runs: $(ps -o args= -p "$pid")"
 done
 
+step "grid.sh: help, bad parts and algorithms exit 2 before running anything"
+grid="$(dirname "$sweep")/grid.sh"
+FULLCYCLE_BIN="$bin" bash "$grid" --help >"$tmp/grid_help.log"
+expect_in "$tmp/grid_help.log" "PART (default: all of them" "ablations" "--ablation-algorithms"
+for bad in "bogus" "--ablation-algorithms dqn,rainbow" "--jobs"; do
+  status=0
+  # shellcheck disable=SC2086  # $bad is several words
+  FULLCYCLE_BIN="$bin" bash "$grid" --out "$tmp/grid" $bad >"$tmp/grid_bad.log" 2>&1 || status=$?
+  ((status == 2)) || { cat "$tmp/grid_bad.log" >&2; fail "grid.sh $bad: exit $status, expected 2"; }
+done
+[[ ! -e "$tmp/grid/main" ]] || fail "grid.sh ran a sweep despite bad input"
+FULLCYCLE_BIN="$bin" bash "$grid" --out "$tmp/grid" report >"$tmp/grid_report.log"
+expect_in "$tmp/grid_report.log" "grid.sh: done"
+
 step "ok"
