@@ -30,9 +30,10 @@ add_executable(fullcycle-eval fullcycle_eval.cc)
 target_link_libraries(fullcycle-eval PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-eval)
 
-# fullcycle-report: Table 2 (mean and 95% CI over seeds, paper values beside) and Fig. 4 curves.
+# fullcycle-report: Table 2 (statistics over seeds, paper values beside), Fig. 4 curves, the
+# test-time matrix. Links no LibTorch (fullcycle_report builds on fullcycle_trajectory).
 add_executable(fullcycle-report fullcycle_report.cc)
-target_link_libraries(fullcycle-report PRIVATE fullcycle_lib CLI11::CLI11)
+target_link_libraries(fullcycle-report PRIVATE fullcycle_report CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-report)
 
 # fullcycle-view: trajectory files -> one self-contained HTML page playing the episodes. Links

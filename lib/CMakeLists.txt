@@ -33,6 +33,23 @@ target_include_directories(fullcycle_view PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/ge
 target_link_libraries(fullcycle_view PUBLIC fullcycle_trajectory)
 fullcycle_set_warnings(fullcycle_view)
 
+# fullcycle_report: reading run directories and writing fullcycle-report's tables and plots,
+# without LibTorch (fullcycle-report links only this).
+add_library(fullcycle_report
+  csv.cc
+  eval_settings.cc
+  report_contrasts.cc
+  report_data.cc
+  report_eval.cc
+  report_plots.cc
+  report_stats.cc
+  report_tables.cc
+  report_write.cc
+)
+target_include_directories(fullcycle_report PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fullcycle_report PUBLIC fullcycle_trajectory yaml-cpp)
+fullcycle_set_warnings(fullcycle_report)
+
 # fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
 add_library(fullcycle_lib
   config_file.cc
@@ -40,18 +57,11 @@ add_library(fullcycle_lib
   env_config_yaml.cc
   key_doc.cc
   replay.cc
-  report_data.cc
-  report_contrasts.cc
-  report_eval.cc
-  report_plots.cc
-  report_stats.cc
-  report_tables.cc
-  report_write.cc
   trajectory_compare.cc
   trajectory_file.cc
 )
 target_include_directories(fullcycle_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fullcycle_lib PUBLIC fullcycle_trajectory yaml-cpp
+target_link_libraries(fullcycle_lib PUBLIC fullcycle_report fullcycle_trajectory yaml-cpp
                                            nlohmann_json::nlohmann_json spdlog::spdlog)
 fullcycle_set_warnings(fullcycle_lib)
 
@@ -62,7 +72,6 @@ target_sources(fullcycle_lib PRIVATE
   compute_setup.cc
   config_checks.cc
   config_keys.cc
-  csv.cc
   episode_recorder.cc
   evaluate.cc
   eval_matrix.cc

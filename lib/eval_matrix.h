@@ -7,17 +7,9 @@
 #include <string>
 #include <vector>
 
-namespace fullcycle::lib {
+#include "lib/eval_settings.h"
 
-// A test-time setting: its name and the `attacks:` list (YAML) it evaluates under.
-struct TestSetting {
-  std::string name;
-  std::string description;
-  std::string attacks_yaml;
-};
-// none, fgsm_ce, fgsm_negq, uniform, action, obs_action (FGSM cross-entropy + action), in that
-// order; the observation settings use eps 0.05, the action setting the paper's obstacles.
-const std::vector<TestSetting>& TestSettings();
+namespace fullcycle::lib {
 
 struct EvalMatrixOptions {
   std::int64_t episodes = 100;

@@ -5,7 +5,7 @@
 #include <set>
 
 #include "lib/csv.h"
-#include "lib/eval_matrix.h"
+#include "lib/eval_settings.h"
 #include "lib/report_plots.h"
 #include "lib/report_stats.h"
 #include "lib/report_tables.h"

@@ -22,8 +22,8 @@ fullcycle_add_test(config_keys_test config_keys_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(runner_test runner_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(run_dir_test run_dir_test.cc LIBS fullcycle_lib)
 fullcycle_add_test(attack_config_test attack_config_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(report_test report_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(report_stats_test report_stats_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(report_test report_test.cc LIBS fullcycle_report)
+fullcycle_add_test(report_stats_test report_stats_test.cc LIBS fullcycle_report)
 # Agent recordings of training and evaluation (fullcycle-train --record-every, fullcycle-eval
 # --record).
 fullcycle_add_test(recording_test recording_test.cc LIBS fullcycle_lib)
