@@ -42,10 +42,11 @@ int main(int argc, char** argv) {
     const auto gaps = fullcycle::lib::FindSweepGaps(dirs);
     const auto summary = fullcycle::lib::WriteReport(runs, options, gaps);
     std::printf(
-        "report: %zu runs (%zu finished, %zu unfinished, %zu failed without a run directory), "
+        "report: %zu runs (%zu finished, %zu unfinished, %zu failed without a run directory, "
+        "%zu queued), "
         "%zu missing from the paper grid -> %s\n",
-        summary.runs, summary.finished, summary.unfinished, summary.failed, summary.missing,
-        (options.out_dir / "table.md").string().c_str());
+        summary.runs, summary.finished, summary.unfinished, summary.failed, summary.queued,
+        summary.missing, (options.out_dir / "table.md").string().c_str());
     if (!summary.plot_problem.empty()) {
       std::fprintf(stderr, "report: no PNGs: %s\n", summary.plot_problem.c_str());
     } else {

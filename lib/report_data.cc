@@ -239,7 +239,8 @@ std::vector<SweepGap> FindSweepGaps(const std::vector<fs::path>& inputs) {
     }
     std::sort(runs.begin(), runs.end());
     for (const std::string& run : runs) {
-      gaps.push_back({run, LastLine(logs / (run + ".log"))});
+      const fs::path log = logs / (run + ".log");
+      gaps.push_back({run, fs::exists(log), LastLine(log)});
     }
   }
   return gaps;

@@ -87,10 +87,12 @@ RunRecord ReadRun(const std::filesystem::path& dir);
 // that do (one level, sorted by name). Throws ReportError for an input with no run at all.
 std::vector<RunRecord> FindRuns(const std::vector<std::filesystem::path>& inputs);
 
-// A run a scripts/sweep.sh directory launched (DIR/logs/<run>.settings) that left no run
-// directory: it failed before training (a bad config, a crash) or never started.
+// A run a scripts/sweep.sh directory queued (DIR/logs/<run>.settings) that left no run
+// directory: with a log, it failed before training (a bad config, a crash); without one, it has
+// not started yet (the sweep is still running, or was stopped before it).
 struct SweepGap {
   std::string run;            // the run's name in the sweep, e.g. dqn_none-2
+  bool started = true;        // DIR/logs/<run>.log exists
   std::string last_log_line;  // of DIR/logs/<run>.log
 };
 std::vector<SweepGap> FindSweepGaps(const std::vector<std::filesystem::path>& inputs);

@@ -175,12 +175,19 @@ void WriteRunsPerCell(std::ostream& md, const std::map<CellKey, CellRuns>& cells
 // The sections of runs not in the table: failed sweep runs, missing runs, unfinished runs.
 void WriteAbsentRuns(std::ostream& md, const std::vector<RunRecord>& runs,
                      const std::vector<std::string>& missing, const std::vector<SweepGap>& gaps) {
-  if (!gaps.empty()) {
-    md << "\n## Failed sweep runs (launched, no run directory)\n\n";
+  const auto list_gaps = [&](bool started, const char* title) {
+    bool any = false;
     for (const SweepGap& gap : gaps) {
-      md << "- " << gap.run << ": last log line: `" << gap.last_log_line << "`\n";
+      if (gap.started != started) continue;
+      if (!any) md << title;
+      any = true;
+      md << "- " << gap.run;
+      if (started) md << ": last log line: `" << gap.last_log_line << "`";
+      md << "\n";
     }
-  }
+  };
+  list_gaps(true, "\n## Failed sweep runs (launched, no run directory)\n\n");
+  list_gaps(false, "\n## Queued sweep runs (not started yet)\n\n");
   if (!missing.empty()) {
     md << "\n## Missing runs (no run directory)\n\n";
     for (const auto& line : missing) md << "- " << line << "\n";

@@ -31,7 +31,7 @@ ReportSummary WriteReport(const std::vector<RunRecord>& runs, const ReportOption
   summary.runs = runs.size();
   for (const RunRecord& run : runs) (run.summary ? summary.finished : summary.unfinished)++;
   summary.missing = missing.size();
-  summary.failed = gaps.size();
+  for (const SweepGap& gap : gaps) (gap.started ? summary.failed : summary.queued)++;
   WriteTables(runs, cells, missing, gaps, options);
   WriteContrasts(cells, options);
   WriteCurves(cells, options, summary);

@@ -25,6 +25,7 @@ struct ReportSummary {
   std::size_t unfinished = 0;
   std::size_t missing = 0;  // (cell, seed) pairs of the paper grid with no run directory
   std::size_t failed = 0;   // runs a sweep launched that left no run directory
+  std::size_t queued = 0;   // runs a sweep queued that have not started
   std::vector<std::filesystem::path> pngs;
   std::string plot_problem;  // why no PNGs were made (empty when they were)
 };

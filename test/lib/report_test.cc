@@ -57,6 +57,8 @@ fs::path MakeSweep(const testing::TempDir& tmp) {
   WriteText(sweep / "logs" / "c-0.settings", "c.yaml 0\n");
   WriteText(sweep / "logs" / "c-0.log", "c.yaml: agent.lr: must be > 0, got -1\n");
   WriteText(sweep / "logs" / "a-0.settings", "a.yaml 0\n");
+  // A run the sweep queued that has not started: no log yet.
+  WriteText(sweep / "logs" / "d-1.settings", "d.yaml 1\n");
   return sweep;
 }
 
@@ -163,10 +165,14 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   options.inputs = {sweep.string()};
   options.plots = false;
   const auto gaps = FindSweepGaps({sweep});
-  REQUIRE(gaps.size() == 1);  // a-0 has its run directory
+  REQUIRE(gaps.size() == 2);  // a-0 has its run directory
   CHECK(gaps[0].run == "c-0");
+  CHECK(gaps[0].started);
+  CHECK(gaps[1].run == "d-1");
+  CHECK_FALSE(gaps[1].started);
   const auto summary = WriteReport(FindRuns({sweep}), options, gaps);
   CHECK(summary.failed == 1);
+  CHECK(summary.queued == 1);
   CHECK(summary.finished == 2);
   CHECK(summary.unfinished == 1);
   CHECK(summary.missing == 27);
@@ -182,6 +188,7 @@ TEST_CASE("the report's files: table beside the paper, runs, curves", "[report]"
   CHECK_THAT(md, Catch::Contains("DuDQN x Action Attack, seed 1"));
   CHECK_THAT(md, Catch::Contains("## Unfinished runs"));
   CHECK_THAT(md, Catch::Contains("- c-0: last log line: `c.yaml: agent.lr: must be > 0, got -1`"));
+  CHECK_THAT(md, Catch::Contains("## Queued sweep runs (not started yet)\n\n- d-1\n"));
   CHECK_THAT(md, Catch::Contains("b-0`: last log line: `1/500 updates (0.2%)`"));
   const std::string csv = ReadText(options.out_dir / "table.csv");
   CHECK_THAT(csv, Catch::Contains("dqn,none,fse,2,1,,,,,125.0\n"));
