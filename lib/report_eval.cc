@@ -72,7 +72,8 @@ void WriteMarkdown(std::ostream& md, const std::map<CellKey, CellRuns>& cells,
                    const std::vector<std::string>& algorithms) {
   md << "# Test-time robustness matrix\n\n"
      << "Each trained agent's final model, greedy (epsilon 0, no learning), under each test-time "
-        "setting; rows: the setting it was trained under, columns: the test-time setting. SR "
+        "setting; rows: the setting it was trained under (n: its seeds evaluated), columns: the "
+        "test-time setting. SR "
         "pooled over seeds with its 95% interval (Wilson with the design effect of the seeds, "
         "as in table.md), ALP and ASP (m/s) mean ± 95% Student-t half-width over seeds.\n\n";
   for (const TestSetting& t : TestSettings()) {
@@ -87,7 +88,10 @@ void WriteMarkdown(std::ostream& md, const std::map<CellKey, CellRuns>& cells,
     for (const auto& setting : NamesInOrder<&CellKey::second>(cells, PaperSettings())) {
       const auto it = cells.find({algorithm, setting});
       if (it == cells.end()) continue;
-      md << "| " << SettingLabel(setting) << " (" << it->second.finished.size() << " seeds) |";
+      std::size_t evaluated = 0;
+      for (const RunRecord* run : it->second.finished) evaluated += !run->eval.empty();
+      if (evaluated == 0) continue;
+      md << "| " << SettingLabel(setting) << " (n = " << evaluated << ") |";
       for (const TestSetting& t : TestSettings()) {
         md << " " << CellText(Summarize(it->second, t.name)) << " |";
       }

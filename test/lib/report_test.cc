@@ -226,7 +226,7 @@ TEST_CASE("the test-time matrix from the runs' eval_matrix.csv", "[report]") {
   // none: SR 50/100 and 70/100 pooled 60%, design effect 8.33 (24 effective episodes), z = t(1);
   // ALP 60, 80: 70 ± 12.706 * 14.14 / 1.414; ASP 25, 27: 26 ± 12.706. uniform: one seed, 0 of
   // 100, z = 1.96: high = 3.84 / 103.84.
-  CHECK_THAT(md, Catch::Contains("| No Attack (2 seeds) | SR 60.0 [4.8, 97.8]<br>ALP 70.0 ± "
+  CHECK_THAT(md, Catch::Contains("| No Attack (n = 2) | SR 60.0 [4.8, 97.8]<br>ALP 70.0 ± "
                                  "127.1<br>ASP 26.0 ± 12.7 | — | — | SR 0.0 [0.0, 3.7]<br>ALP "
                                  "30.0<br>ASP 24.0 | — | — |"));
   CHECK_THAT(md, Catch::Contains("## DQN"));
