@@ -153,8 +153,17 @@ void EvaluateMatrices(const EvalFlags& flags) {
   }
 }
 
-// Evaluate (or EvaluateMatrices when `config` is empty), with its errors reported; the exit
-// code.
+// Whether `error` is about the user's input (a file, a config, a checkpoint): exit 2, not 1.
+bool IsBadInput(const std::exception& error) {
+  return dynamic_cast<const fullcycle::lib::ReportError*>(&error) ||
+         dynamic_cast<const fullcycle::lib::ConfigError*>(&error) ||
+         dynamic_cast<const std::invalid_argument*>(&error) ||
+         dynamic_cast<const fullcycle::lib::TrajectoryFileError*>(&error) ||
+         dynamic_cast<const fullcycle::agents::CheckpointError*>(&error);
+}
+
+// Evaluate (or EvaluateMatrices when `config` is empty), with its errors reported in one line;
+// the exit code.
 int Run(const std::optional<fullcycle::lib::ExperimentConfig>& config, const EvalFlags& flags) {
   try {
     if (config) {
@@ -162,24 +171,9 @@ int Run(const std::optional<fullcycle::lib::ExperimentConfig>& config, const Eva
     } else {
       EvaluateMatrices(flags);
     }
-  } catch (const fullcycle::lib::ReportError& error) {
-    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitBadInput;
-  } catch (const fullcycle::lib::ConfigError& error) {
-    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitBadInput;
-  } catch (const std::invalid_argument& error) {
-    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitBadInput;
-  } catch (const fullcycle::lib::TrajectoryFileError& error) {
-    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitBadInput;
-  } catch (const fullcycle::agents::CheckpointError& error) {
-    std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitBadInput;
   } catch (const std::exception& error) {
     std::fprintf(stderr, "fullcycle-eval: %s\n", error.what());
-    return kExitFailure;
+    return IsBadInput(error) ? kExitBadInput : kExitFailure;
   }
   return 0;
 }

@@ -14,12 +14,6 @@ namespace fullcycle::lib {
 namespace fs = std::filesystem;
 namespace {
 
-std::string Fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 // One matrix cell: a trained cell's seeds evaluated under one test setting.
 struct EvalCell {
   std::size_t seeds = 0;

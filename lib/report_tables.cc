@@ -12,12 +12,6 @@ namespace fullcycle::lib {
 namespace fs = std::filesystem;
 namespace {
 
-std::string Fixed(double value, int digits) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
-  return text;
-}
-
 // A metric's values over a cell's finished runs (FSE only from runs with a success).
 std::vector<double> CellValues(const CellRuns& cell, const std::string& metric) {
   std::vector<double> values;
@@ -305,6 +299,12 @@ void WriteRunsCsv(const std::vector<RunRecord>& runs, const fs::path& file) {
 }
 
 }  // namespace
+
+std::string Fixed(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  return text;
+}
 
 std::ofstream OpenReportFile(const fs::path& file) {
   std::ofstream out(file);

@@ -15,6 +15,9 @@
 
 namespace fullcycle::lib {
 
+// `value` with `digits` digits after the point ("%.*f").
+std::string Fixed(double value, int digits);
+
 // Opens `file` for writing; ReportError when it cannot.
 std::ofstream OpenReportFile(const std::filesystem::path& file);
 
