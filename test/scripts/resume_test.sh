@@ -40,10 +40,19 @@ newest_update() {
   echo "$best"
 }
 
+# timed CMD...: runs CMD (stdout dropped, stderr in $tmp/err) and sets cpu_ms to the CPU time
+# (user + system) it took: unlike the wall clock, hardly moved by other load on the machine.
+timed() {
+  local TIMEFORMAT='%3U %3S' report status=0
+  report="$( { time "$@" >/dev/null 2>"$tmp/err"; } 2>&1)" || status=$?
+  ((status == 0)) || { cat "$tmp/err" >&2; fail "$*: exit $status"; }
+  local user="${report% *}" sys="${report#* }"
+  cpu_ms=$((10#${user/./} + 10#${sys/./}))
+}
+
 step "uninterrupted reference run"
-start=$(date +%s%N)
-train --out "$tmp/ref" >/dev/null
-ref_ms=$((($(date +%s%N) - start) / 1000000))
+timed train --out "$tmp/ref"
+ref_ms=$cpu_ms
 
 # kill_at DIR MODE: starts the run in DIR and SIGKILLs it: "early" 0.1 s after the start,
 # "write" while its next checkpoint is being written (the temporary file exists), or a number:
@@ -98,7 +107,7 @@ kill_test() {
 }
 
 term_test() {
-  local dir="$tmp/term" status=0 start
+  local dir="$tmp/term" status=0
   train_bg --out "$dir" >"$tmp/out" 2>"$tmp/err"
   local pid=$!
   while kill -0 "$pid" 2>/dev/null && (($(newest_update "$dir") < updates * 8 / 10)); do
@@ -109,12 +118,11 @@ term_test() {
   ((status == 75)) || { cat "$tmp/err" >&2; fail "SIGTERM: exit $status, expected 75"; }
   expect_in "$tmp/err" "SIGTERM: stopped at update" "run the same command again to resume"
   expect_in "$dir/train.log" "SIGTERM: stopped at update"
-  start=$(date +%s%N)
-  train --out "$dir" >/dev/null 2>"$tmp/err"
-  local resume_ms=$((($(date +%s%N) - start) / 1000000))
+  timed train --out "$dir"
+  local resume_ms=$cpu_ms
   expect_in "$tmp/err" "resuming from update"
   same_as_reference "$dir"
-  step "SIGTERM at >= 80%: exit 75, the last start took $resume_ms ms (whole run ${ref_ms} ms)"
+  step "SIGTERM at >= 80%: exit 75, the last start took $resume_ms ms of CPU (whole run ${ref_ms} ms)"
   # The remaining 20% plus start-up, well below the whole run.
   ((resume_ms < ref_ms * 6 / 10)) ||
     fail "the resumed start took $resume_ms ms, the whole run $ref_ms ms"
