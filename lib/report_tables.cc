@@ -212,7 +212,8 @@ void WriteFailures(std::ostream& md, const std::map<CellKey, CellRuns>& cells,
      << "| Algorithm | Setting | episodes | crash | off road | unreasonable action | clean time "
         "limit | other end |\n|---|---|---:|---:|---:|---:|---:|---:|\n";
   bool incomplete = false;
-  for (const auto& [key, cell] : cells) {
+  for (const CellKey& key : CellsInPaperOrder(cells)) {
+    const CellRuns& cell = cells.at(key);
     if (cell.finished.empty()) continue;
     const FailureBreakdown b = BreakDown(cell.finished);
     incomplete = incomplete || !b.complete;
@@ -304,6 +305,16 @@ std::string Fixed(double value, int digits) {
   char text[64];
   std::snprintf(text, sizeof text, "%.*f", digits, value);
   return text;
+}
+
+std::vector<CellKey> CellsInPaperOrder(const std::map<CellKey, CellRuns>& cells) {
+  std::vector<CellKey> keys;
+  for (const auto& algorithm : NamesInOrder<&CellKey::first>(cells, PaperAlgorithms())) {
+    for (const auto& setting : NamesInOrder<&CellKey::second>(cells, PaperSettings())) {
+      if (cells.count({algorithm, setting})) keys.push_back({algorithm, setting});
+    }
+  }
+  return keys;
 }
 
 std::ofstream OpenReportFile(const fs::path& file) {

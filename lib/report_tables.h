@@ -32,6 +32,9 @@ std::vector<std::string> NamesInOrder(const std::map<CellKey, CellRuns>& cells,
   return names;
 }
 
+// The cells' keys in the paper's order: algorithm by algorithm, then by attack setting.
+std::vector<CellKey> CellsInPaperOrder(const std::map<CellKey, CellRuns>& cells);
+
 // Writes table.md, table.csv and runs.csv into options.out_dir; `missing` (MissingRuns) and
 // `gaps` are listed in table.md.
 void WriteTables(const std::vector<RunRecord>& runs, const std::map<CellKey, CellRuns>& cells,
