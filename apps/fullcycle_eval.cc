@@ -156,8 +156,7 @@ void EvaluateMatrices(const EvalFlags& flags) {
 // Whether `error` is about the user's input (a file, a config, a checkpoint): exit 2, not 1.
 bool IsBadInput(const std::exception& error) {
   return dynamic_cast<const fullcycle::lib::ReportError*>(&error) ||
-         dynamic_cast<const fullcycle::lib::ConfigError*>(&error) ||
-         dynamic_cast<const std::invalid_argument*>(&error) ||
+         dynamic_cast<const std::invalid_argument*>(&error) ||  // ConfigError too
          dynamic_cast<const fullcycle::lib::TrajectoryFileError*>(&error) ||
          dynamic_cast<const fullcycle::agents::CheckpointError*>(&error);
 }

@@ -21,10 +21,17 @@ struct CsvTable {
   std::vector<std::string> columns;
   std::vector<std::vector<std::string>> rows;
 
-  std::size_t Column(const fs::path& file, const std::string& name) const {
+  // The index of a column, empty when the file has none.
+  std::optional<std::size_t> Find(const std::string& name) const {
     const auto it = std::find(columns.begin(), columns.end(), name);
-    if (it == columns.end()) throw ReportError(file.string() + ": no column \"" + name + "\"");
+    if (it == columns.end()) return std::nullopt;
     return static_cast<std::size_t>(it - columns.begin());
+  }
+
+  // The index of a column the file must have.
+  std::size_t Column(const fs::path& file, const std::string& name) const {
+    if (const auto index = Find(name)) return *index;
+    throw ReportError(file.string() + ": no column \"" + name + "\"");
   }
 };
 
@@ -78,40 +85,38 @@ RunSummary ReadSummary(const fs::path& file) {
   s.sr = number("sr");
   s.episodes = static_cast<std::int64_t>(number("episodes"));
   s.successes = static_cast<std::int64_t>(number("successes"));
-  s.crashes = static_cast<std::int64_t>(number("crashes"));
   s.updates = static_cast<std::int64_t>(number("updates"));
   s.wall_seconds = number("wall_seconds");
   return s;
 }
 
-// The index of an optional column (empty when the file has none).
-std::optional<std::size_t> FindColumn(const CsvTable& table, const std::string& name) {
-  const auto it = std::find(table.columns.begin(), table.columns.end(), name);
-  if (it == table.columns.end()) return std::nullopt;
-  return static_cast<std::size_t>(it - table.columns.begin());
-}
-
 std::vector<EpisodePoint> ReadEpisodes(const fs::path& file) {
   const CsvTable table = ReadCsv(file);
-  const std::size_t phase = table.Column(file, "phase");
-  const auto cell = [&](const std::vector<std::string>& row, const std::string& column) {
-    return ParseDouble(file, column, row[table.Column(file, column)]);
+  const auto column = [&](const std::string& name) { return table.Column(file, name); };
+  const std::size_t phase = column("phase");
+  const std::size_t reward = column("return");
+  const std::size_t loss = column("mean_loss");
+  const std::size_t speed = column("mean_speed");
+  const std::size_t steps = column("steps");
+  const std::size_t reasonable = column("reasonable_actions");
+  const std::size_t crashed = column("crashed");
+  const auto offroad = table.Find("offroad_steps");
+  const auto truncated = table.Find("truncated");
+  const auto number = [&](const std::vector<std::string>& row, std::size_t index) {
+    return ParseDouble(file, table.columns[index], row[index]);
   };
-  const auto offroad = FindColumn(table, "offroad_steps");
-  const auto truncated = FindColumn(table, "truncated");
   std::vector<EpisodePoint> points;
   for (const auto& row : table.rows) {
     if (row[phase] != "train") continue;
     EpisodePoint p;
-    p.reward = cell(row, "return");
-    p.loss = cell(row, "mean_loss");
-    p.speed = cell(row, "mean_speed");
-    p.steps = static_cast<std::int64_t>(cell(row, "steps"));
-    p.reasonable_actions = static_cast<std::int64_t>(cell(row, "reasonable_actions"));
-    p.crashed = cell(row, "crashed") != 0.0;
-    p.success = cell(row, "success") != 0.0;
-    if (offroad) p.offroad_steps = static_cast<std::int64_t>(cell(row, "offroad_steps"));
-    if (truncated) p.truncated = cell(row, "truncated") != 0.0;
+    p.reward = number(row, reward);
+    p.loss = number(row, loss);
+    p.speed = number(row, speed);
+    p.steps = static_cast<std::int64_t>(number(row, steps));
+    p.reasonable_actions = static_cast<std::int64_t>(number(row, reasonable));
+    p.crashed = number(row, crashed) != 0.0;
+    if (offroad) p.offroad_steps = static_cast<std::int64_t>(number(row, *offroad));
+    if (truncated) p.truncated = number(row, *truncated) != 0.0;
     points.push_back(p);
   }
   return points;
@@ -129,8 +134,6 @@ std::vector<EvalRow> ReadEvalMatrix(const fs::path& file) {
     r.episodes = static_cast<std::int64_t>(number("episodes"));
     r.alp = number("alp");
     r.asp = number("asp");
-    r.rr = number("rr");
-    r.sr = number("sr");
     r.successes = static_cast<std::int64_t>(number("successes"));
     rows.push_back(r);
   }
@@ -347,8 +350,8 @@ MeanCi MeanAndCi(const std::vector<double>& values) {
   if (values.size() < 2) return out;
   double squares = 0.0;
   for (const double v : values) squares += (v - out.mean) * (v - out.mean);
-  const double sd = std::sqrt(squares / (n - 1.0));
-  out.ci95 = StudentT975(values.size() - 1) * sd / std::sqrt(n);
+  out.sd = std::sqrt(squares / (n - 1.0));
+  out.ci95 = StudentT975(values.size() - 1) * *out.sd / std::sqrt(n);
   return out;
 }
 

@@ -27,7 +27,6 @@ struct RunSummary {
   double sr = 0.0;
   std::int64_t episodes = 0;
   std::int64_t successes = 0;
-  std::int64_t crashes = 0;
   std::int64_t updates = 0;
   double wall_seconds = 0.0;
 };
@@ -40,7 +39,6 @@ struct EpisodePoint {
   std::int64_t steps = 0;
   std::int64_t reasonable_actions = 0;
   bool crashed = false;
-  bool success = false;
   // Columns that files of older versions lack.
   std::optional<std::int64_t> offroad_steps;
   std::optional<bool> truncated;
@@ -53,8 +51,6 @@ struct EvalRow {
   std::int64_t episodes = 0;
   double alp = 0.0;
   double asp = 0.0;
-  double rr = 0.0;
-  double sr = 0.0;
   std::int64_t successes = 0;
 };
 
@@ -115,6 +111,7 @@ std::optional<double> PaperValue(const std::string& algorithm, const std::string
 struct MeanCi {
   std::size_t n = 0;
   double mean = 0.0;
+  std::optional<double> sd;    // sample standard deviation; empty for n < 2
   std::optional<double> ci95;  // empty for n < 2
 };
 MeanCi MeanAndCi(const std::vector<double>& values);

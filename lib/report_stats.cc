@@ -111,15 +111,15 @@ Difference WelchDifference(const std::vector<double>& a, const std::vector<doubl
   const MeanCi mb = MeanAndCi(b);
   out.diff = ma.mean - mb.mean;
   if (a.size() < 2 || b.size() < 2) return out;
-  // The squared standard error of each mean, from its Student-t half-width.
-  const double va = std::pow(*ma.ci95 / StudentT975(a.size() - 1), 2.0);
-  const double vb = std::pow(*mb.ci95 / StudentT975(b.size() - 1), 2.0);
+  const double na = static_cast<double>(a.size());
+  const double nb = static_cast<double>(b.size());
+  // The squared standard error of each mean.
+  const double va = *ma.sd * *ma.sd / na;
+  const double vb = *mb.sd * *mb.sd / nb;
   if (va + vb == 0.0) {
     out.ci95 = 0.0;
     return out;
   }
-  const double na = static_cast<double>(a.size());
-  const double nb = static_cast<double>(b.size());
   out.dof = (va + vb) * (va + vb) / (va * va / (na - 1.0) + vb * vb / (nb - 1.0));
   const auto dof = static_cast<std::size_t>(std::max(1.0, std::floor(out.dof)));
   out.ci95 = StudentT975(dof) * std::sqrt(va + vb);
