@@ -26,6 +26,31 @@ double SumLanes(const float (&partial)[kLanes]) {
   return sum;
 }
 
+// The sum of value(i)^2 over [0, n), value(i) called once per i in increasing order. Chunks of
+// kLanes independent float partial sums keep the loop vectorisable; each chunk's partials are
+// added in double. Inlined into each vector clone of its callers.
+template <typename Value>
+[[gnu::always_inline]] inline double ChunkedSumOfSquares(std::int64_t n, Value&& value) {
+  double total = 0.0;
+  for (std::int64_t start = 0; start < n; start += kChunk) {
+    const std::int64_t end = std::min(n, start + kChunk);
+    float partial[kLanes] = {};
+    std::int64_t i = start;
+    for (; i + kLanes <= end; i += kLanes) {
+      for (int k = 0; k < kLanes; ++k) {
+        const float x = value(i + k);
+        partial[k] += x * x;
+      }
+    }
+    for (; i < end; ++i) {
+      const float x = value(i);
+      partial[0] += x * x;
+    }
+    total += SumLanes(partial);
+  }
+  return total;
+}
+
 // One Adam element; returns the raw gradient for the norm.
 inline float AdamElement(const AdamStepScalars& s, bool scaled, std::int64_t i,
                          float* __restrict params, const float* __restrict grads,
@@ -60,31 +85,15 @@ AdamStepScalars MakeAdamStepScalars(double lr, double beta1, double beta2, doubl
   return s;
 }
 
-// Chunks of kLanes independent float partial sums keep the loop vectorisable; each chunk's
-// partials are added in double.
+// The squared norm of the raw gradients, summed as ChunkedSumOfSquares does.
 FULLCYCLE_VECTOR_CLONES
 double FusedAdamStep(const AdamStepScalars& s, std::int64_t n, float* __restrict params,
                      const float* __restrict grads, float* __restrict exp_avg,
                      float* __restrict exp_avg_sq) {
   const bool scaled = s.grad_scale != 1.0f;
-  double total = 0.0;
-  for (std::int64_t start = 0; start < n; start += kChunk) {
-    const std::int64_t end = std::min(n, start + kChunk);
-    float partial[kLanes] = {};
-    std::int64_t i = start;
-    for (; i + kLanes <= end; i += kLanes) {
-      for (int k = 0; k < kLanes; ++k) {
-        const float g = AdamElement(s, scaled, i + k, params, grads, exp_avg, exp_avg_sq);
-        partial[k] += g * g;
-      }
-    }
-    for (; i < end; ++i) {
-      const float g = AdamElement(s, scaled, i, params, grads, exp_avg, exp_avg_sq);
-      partial[0] += g * g;
-    }
-    total += SumLanes(partial);
-  }
-  return total;
+  return ChunkedSumOfSquares(n, [&](std::int64_t i) {
+    return AdamElement(s, scaled, i, params, grads, exp_avg, exp_avg_sq);
+  });
 }
 
 FULLCYCLE_VECTOR_CLONES
@@ -97,18 +106,7 @@ void SoftUpdate(double tau, std::int64_t n, const float* __restrict online,
 
 FULLCYCLE_VECTOR_CLONES
 double SquaredNorm(std::int64_t n, const float* x) {
-  double total = 0.0;
-  for (std::int64_t start = 0; start < n; start += kChunk) {
-    const std::int64_t end = std::min(n, start + kChunk);
-    float partial[kLanes] = {};
-    std::int64_t i = start;
-    for (; i + kLanes <= end; i += kLanes) {
-      for (int k = 0; k < kLanes; ++k) partial[k] += x[i + k] * x[i + k];
-    }
-    for (; i < end; ++i) partial[0] += x[i] * x[i];
-    total += SumLanes(partial);
-  }
-  return total;
+  return ChunkedSumOfSquares(n, [x](std::int64_t i) { return x[i]; });
 }
 
 }  // namespace fullcycle::agents

@@ -711,16 +711,7 @@ testing::FuzzOutcome RunCase(const FuzzCase& c) {
 using FuzzRun = testing::FuzzRun<FuzzCase>;
 
 // The cases and their outcomes, derived once for both tests.
-FuzzRun& Run() {
-  static FuzzRun run;
-  static const bool ready = [] {
-    ConfigFuzzer fuzzer(run.dir.File("tree"), kFuzzSeed);
-    testing::RunAllCases(run, fuzzer, kCases, RunCase);
-    return true;
-  }();
-  (void)ready;
-  return run;
-}
+FuzzRun& Run() { return testing::DeriveOnce<ConfigFuzzer>("tree", kFuzzSeed, kCases, RunCase); }
 
 TEST_CASE("every derived config loads or fails in one line naming file and key", "[fuzz]") {
   FuzzRun& run = Run();

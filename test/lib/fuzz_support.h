@@ -14,6 +14,7 @@
 #include <string>
 #include <thread>
 #include <typeinfo>
+#include <utility>
 #include <vector>
 
 #include "run_binary.h"
@@ -157,6 +158,21 @@ void RunAllCases(FuzzRun<Case>& run, Fuzzer& fuzzer, int count, RunCase run_case
     run.outcomes.push_back(run_case(run.cases.back()));
     watchdog.Stop();
   }
+}
+
+// The cases of a test file and their outcomes, derived on first use and shared by its tests:
+// `count` cases from a Fuzzer(<temp dir>/<subdir>, seed), each run by `run_case`.
+template <typename Fuzzer, typename RunCase>
+auto& DeriveOnce(const char* subdir, std::uint64_t seed, int count, RunCase run_case) {
+  using Case = decltype(std::declval<Fuzzer&>().Next());
+  static FuzzRun<Case> run;
+  static const bool ready = [&] {
+    Fuzzer fuzzer(run.dir.File(subdir), seed);
+    RunAllCases(run, fuzzer, count, run_case);
+    return true;
+  }();
+  (void)ready;
+  return run;
 }
 
 // The number of '\n' in `text`.

@@ -351,14 +351,7 @@ testing::FuzzOutcome RunCase(const FuzzCase& c) {
 using FuzzRun = testing::FuzzRun<FuzzCase>;
 
 FuzzRun& Run() {
-  static FuzzRun run;
-  static const bool ready = [] {
-    TrajectoryFuzzer fuzzer(run.dir.File("cases"), kFuzzSeed);
-    testing::RunAllCases(run, fuzzer, kCases, RunCase);
-    return true;
-  }();
-  (void)ready;
-  return run;
+  return testing::DeriveOnce<TrajectoryFuzzer>("cases", kFuzzSeed, kCases, RunCase);
 }
 
 TEST_CASE("every derived trajectory file loads or fails in one line naming file and line",
