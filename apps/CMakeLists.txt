@@ -6,29 +6,34 @@ add_executable(fullcycle-bench fullcycle_bench.cc bench/fma_peak.cc bench/loop_b
   bench/sim_bench.cc bench/train_bench.cc)
 target_link_libraries(fullcycle-bench PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-bench)
+fullcycle_link_time_optimised(fullcycle-bench)
 
 # fullcycle-libm-floor: the time of the simulator's glibc calls alone (the env build with the
 # libm hook; it links nothing else of the project).
 add_executable(fullcycle-libm-floor bench/libm_floor.cc)
 target_link_libraries(fullcycle-libm-floor PRIVATE fullcycle_env_libm_trace CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-libm-floor)
+fullcycle_link_time_optimised(fullcycle-libm-floor)
 fullcycle_exact_math(fullcycle-libm-floor)
 
-# fullcycle-sim: replays a seeded action sequence and writes the trajectory (JSON lines).
+# fullcycle-sim: replays a seeded action sequence and writes the trajectory (JSON lines). Links
+# no LibTorch (fullcycle_config is the torch-free part of lib/).
 add_executable(fullcycle-sim fullcycle_sim.cc)
-set_target_properties(fullcycle-sim PROPERTIES OUTPUT_NAME fullcycle-sim)
-target_link_libraries(fullcycle-sim PRIVATE fullcycle_lib CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(fullcycle-sim PRIVATE fullcycle_config CLI11::CLI11 spdlog::spdlog)
 fullcycle_set_warnings(fullcycle-sim)
+fullcycle_link_time_optimised(fullcycle-sim)
 
 # fullcycle-train: trains one agent from a YAML config, writes the metrics to CSV.
 add_executable(fullcycle-train fullcycle_train.cc)
 target_link_libraries(fullcycle-train PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-train)
+fullcycle_link_time_optimised(fullcycle-train)
 
 # fullcycle-eval: a saved agent's metrics under a config's attacks, without learning.
 add_executable(fullcycle-eval fullcycle_eval.cc)
 target_link_libraries(fullcycle-eval PRIVATE fullcycle_lib CLI11::CLI11)
 fullcycle_set_warnings(fullcycle-eval)
+fullcycle_link_time_optimised(fullcycle-eval)
 
 # fullcycle-report: Table 2 (statistics over seeds, paper values beside), Fig. 4 curves, the
 # test-time matrix. Links no LibTorch (fullcycle_report builds on fullcycle_trajectory).

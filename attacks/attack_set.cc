@@ -4,20 +4,17 @@
 #include <algorithm>
 #include <array>
 
-#include "env/state_io.h"
+#include "env/numpy_rng.h"
 
 namespace fullcycle::attacks {
 namespace {
 
-using ObservationList = std::vector<std::shared_ptr<ObservationAttack>>;
-
-// One attack type: its name, a default config, and what it adds to a run (either may be null).
+// One attack type: its name, a default config, and the env decorator it adds to a run (null for
+// the observation attack, which observation_chain.h builds).
 struct AttackFactory {
   const char* name;
   AttackConfig (*make_default)();
   EnvWrapper (*wrap)(const AttackConfig&, std::uint64_t seed);
-  std::shared_ptr<ObservationAttack> (*observe)(const AttackConfig&, std::uint64_t seed,
-                                                const env::EnvSpec& spec);
 };
 
 EnvWrapper WrapReward(const AttackConfig& attack, std::uint64_t /*seed*/) {
@@ -34,18 +31,11 @@ EnvWrapper WrapObstacles(const AttackConfig& attack, std::uint64_t seed) {
   };
 }
 
-std::shared_ptr<ObservationAttack> MakeObservation(const AttackConfig& attack, std::uint64_t seed,
-                                                   const env::EnvSpec& spec) {
-  return std::make_shared<ObservationAttack>(std::get<ObservationAttackConfig>(attack.options),
-                                             spec, seed);
-}
-
 // The table, in the order of the variant's alternatives.
 const std::array<AttackFactory, 3> kFactories = {{
-    {"reward", [] { return AttackConfig{RewardCappingConfig{}}; }, &WrapReward, nullptr},
-    {"observation", [] { return AttackConfig{ObservationAttackConfig{}}; }, nullptr,
-     &MakeObservation},
-    {"action", [] { return AttackConfig{LaneObstaclesConfig{}}; }, &WrapObstacles, nullptr},
+    {"reward", [] { return AttackConfig{RewardCappingConfig{}}; }, &WrapReward},
+    {"observation", [] { return AttackConfig{ObservationAttackConfig{}}; }, nullptr},
+    {"action", [] { return AttackConfig{LaneObstaclesConfig{}}; }, &WrapObstacles},
 }};
 
 const AttackFactory& FactoryOf(const AttackConfig& attack) {
@@ -100,43 +90,6 @@ bool StoresPerturbedObservations(const std::vector<AttackConfig>& attacks) {
     const auto* observation = std::get_if<ObservationAttackConfig>(&attack.options);
     return observation != nullptr && observation->store_perturbed;
   });
-}
-
-void ObservationAttackChain::Perturb(agents::Learner& learner, std::span<float> obs) {
-  for (const auto& attack : attacks_) attack->Perturb(learner, obs);
-}
-
-void ObservationAttackChain::SaveCarriedState(env::StateWriter& out) const {
-  for (const auto& attack : attacks_) out.PutRng(attack->rng().state());
-}
-
-void ObservationAttackChain::LoadCarriedState(env::StateReader& in) {
-  for (const auto& attack : attacks_) attack->rng().set_state(in.GetRng());
-}
-
-std::shared_ptr<ObservationAttackChain> BuildObservationChain(
-    const std::vector<AttackConfig>& attacks, std::uint64_t run_seed, const env::EnvSpec& spec) {
-  ObservationList list;
-  for (std::size_t i = 0; i < attacks.size(); ++i) {
-    const AttackFactory& factory = FactoryOf(attacks[i]);
-    if (factory.observe != nullptr) {
-      list.push_back(factory.observe(attacks[i], AttackSeed(run_seed, i), spec));
-    }
-  }
-  if (list.empty()) return nullptr;
-  return std::make_shared<ObservationAttackChain>(std::move(list));
-}
-
-ObservationHook AsHook(std::shared_ptr<ObservationAttackChain> chain) {
-  if (!chain) return {};
-  return [chain = std::move(chain)](agents::Learner& learner, std::span<float> obs) {
-    chain->Perturb(learner, obs);
-  };
-}
-
-ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,
-                                     std::uint64_t run_seed, const env::EnvSpec& spec) {
-  return AsHook(BuildObservationChain(attacks, run_seed, spec));
 }
 
 }  // namespace fullcycle::attacks

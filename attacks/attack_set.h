@@ -1,18 +1,18 @@
 // The attacks a run lists under `attacks:`: their configs, and the explicit name -> factory
-// table that turns the list into env decorators (composed in list order) and an observation
-// hook, each attack drawing from its own stream of the run seed.
+// table that turns the list into env decorators (composed in list order), each attack drawing
+// from its own stream of the run seed. Without LibTorch: the observation attacks' hook, which
+// needs it, is built by observation_chain.h.
 #pragma once
 
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <span>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "attacks/lane_obstacles.h"
-#include "attacks/observation_attack.h"
+#include "attacks/observation_attack_config.h"
 #include "attacks/reward_capping.h"
 #include "env/types.h"
 
@@ -33,7 +33,6 @@ std::vector<std::string> AttackTypes();
 bool MakeDefaultAttack(const std::string& type, AttackConfig& out);
 
 using EnvWrapper = std::function<std::unique_ptr<env::Env>(std::unique_ptr<env::Env>)>;
-using ObservationHook = std::function<void(agents::Learner&, std::span<float>)>;
 
 // Whether an observation attack of the list asks replay to store perturbed observations.
 bool StoresPerturbedObservations(const std::vector<AttackConfig>& attacks);
@@ -45,27 +44,4 @@ std::uint64_t AttackSeed(std::uint64_t run_seed, std::size_t index);
 // The env decorators of the list, in list order (the first wraps the simulator).
 std::vector<EnvWrapper> BuildEnvWrappers(const std::vector<AttackConfig>& attacks,
                                          std::uint64_t run_seed);
-// The observation attacks of a list, applied one after another, each with its own stream.
-class ObservationAttackChain {
- public:
-  explicit ObservationAttackChain(std::vector<std::shared_ptr<ObservationAttack>> attacks)
-      : attacks_(std::move(attacks)) {}
-  void Perturb(agents::Learner& learner, std::span<float> obs);
-  // Every attack's stream, in list order (what a resumable checkpoint keeps of them).
-  void SaveCarriedState(env::StateWriter& out) const;
-  void LoadCarriedState(env::StateReader& in);
-
- private:
-  std::vector<std::shared_ptr<ObservationAttack>> attacks_;
-};
-
-// The chain of the list's observation attacks; null if the list has none.
-std::shared_ptr<ObservationAttackChain> BuildObservationChain(
-    const std::vector<AttackConfig>& attacks, std::uint64_t run_seed, const env::EnvSpec& spec);
-// The chain as a hook, or an empty function.
-ObservationHook AsHook(std::shared_ptr<ObservationAttackChain> chain);
-// AsHook(BuildObservationChain(...)).
-ObservationHook BuildObservationHook(const std::vector<AttackConfig>& attacks,
-                                     std::uint64_t run_seed, const env::EnvSpec& spec);
-
 }  // namespace fullcycle::attacks

@@ -54,18 +54,6 @@ void GradientSign(agents::Learner& learner, std::span<const float> x, Observatio
   for (float& g : sign) g = Sign(g);
 }
 
-void Validate(const ObservationAttackConfig& c, const char* where) {
-  const std::string at(where);
-  if (!std::isfinite(c.eps) || c.eps < 0.0) throw std::invalid_argument(at + ".eps: must be >= 0");
-  if (!(c.probability >= 0.0 && c.probability <= 1.0)) {
-    throw std::invalid_argument(at + ".probability: must be in [0, 1]");
-  }
-  if (c.pgd_steps < 1) throw std::invalid_argument(at + ".pgd_steps: must be >= 1");
-  if (!std::isfinite(c.pgd_step_size) || c.pgd_step_size <= 0.0) {
-    throw std::invalid_argument(at + ".pgd_step_size: must be > 0");
-  }
-}
-
 ObservationAttack::ObservationAttack(const ObservationAttackConfig& config,
                                      const env::EnvSpec& spec, std::uint64_t seed)
     : config_(config), spec_(spec), rng_(seed) {
@@ -76,7 +64,7 @@ ObservationAttack::ObservationAttack(const ObservationAttackConfig& config,
   for (int r = 0; r < spec.obs_rows; ++r) {
     for (int f = 0; f < spec.obs_features; ++f) {
       if (Contains(config_.rows, r) && Contains(config_.features, f)) {
-        mask_[static_cast<std::size_t>(r * spec.obs_features + f)] = 1.0f;
+        mask_[static_cast<std::size_t>(r) * spec.obs_features + f] = 1.0f;
       }
     }
   }

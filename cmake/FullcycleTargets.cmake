@@ -16,3 +16,20 @@ endfunction()
 function(fullcycle_exact_math target)
   target_compile_options(${target} PRIVATE -ffp-contract=off -fno-fast-math -fno-builtin-pow)
 endfunction()
+
+# Link-time optimisation of the simulator (Release): whether the toolchain has it.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT FULLCYCLE_IPO OUTPUT ipo_message LANGUAGES CXX)
+if(NOT FULLCYCLE_IPO)
+  message(STATUS "fullcycle: no link-time optimisation (${ipo_message})")
+endif()
+
+# fullcycle_link_time_optimised(<target>): the Release link of an executable optimises the
+# simulator's code across its files (fullcycle_env's objects carry GCC's intermediate code). Told
+# -flto on that link, GCC gives faster code than when its driver starts the link-time step on its
+# own. The apps that step the simulator ask for it; the tests link its ordinary code.
+function(fullcycle_link_time_optimised target)
+  if(FULLCYCLE_IPO)
+    target_link_options(${target} PRIVATE $<$<CONFIG:Release>:-flto=auto>)
+  endif()
+endfunction()

@@ -26,20 +26,14 @@ function(fullcycle_env_library target)
   # One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
   # kinematic step -> lane search) and gains from inlining across them (docs/speed.md).
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  # Link-time optimisation in Release builds (same bits, faster: docs/speed.md). The objects hold
-  # GCC's intermediate code, so whatever links the library optimises it; told -flto on that link
-  # too, GCC gives faster code than when its driver starts the link-time step on its own.
-  if(FULLCYCLE_ENV_IPO)
+  # Link-time optimisation in Release builds (same bits, faster: docs/speed.md), for the links
+  # that ask for it (fullcycle_link_time_optimised). Fat objects: they hold GCC's intermediate
+  # code and the ordinary code, so any other link (the tests') takes the ordinary code.
+  if(FULLCYCLE_IPO)
     set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
-    target_link_options(${target} INTERFACE $<$<CONFIG:Release>:-flto=auto>)
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-ffat-lto-objects>)
   endif()
 endfunction()
-
-include(CheckIPOSupported)
-check_ipo_supported(RESULT FULLCYCLE_ENV_IPO OUTPUT ipo_message LANGUAGES CXX)
-if(NOT FULLCYCLE_ENV_IPO)
-  message(STATUS "fullcycle_env: no link-time optimisation (${ipo_message})")
-endif()
 
 fullcycle_env_library(fullcycle_env)
 # Debug builds check the model's cached values against a recomputation (env/dcheck.h).

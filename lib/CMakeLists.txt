@@ -50,8 +50,10 @@ target_include_directories(fullcycle_report PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fullcycle_report PUBLIC fullcycle_trajectory yaml-cpp)
 fullcycle_set_warnings(fullcycle_report)
 
-# fullcycle_lib: config (YAML -> typed structs), trajectory files, experiment runner, metrics.
-add_library(fullcycle_lib
+# fullcycle_config: config files (YAML -> the env's and the attacks' typed structs, includes,
+# look-up), trajectory files and their replay, without LibTorch (what fullcycle-sim links).
+add_library(fullcycle_config
+  attack_config_yaml.cc
   config_file.cc
   config_lookup.cc
   env_config_yaml.cc
@@ -60,15 +62,15 @@ add_library(fullcycle_lib
   trajectory_compare.cc
   trajectory_file.cc
 )
-target_include_directories(fullcycle_lib PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fullcycle_lib PUBLIC fullcycle_report fullcycle_trajectory yaml-cpp
-                                           nlohmann_json::nlohmann_json spdlog::spdlog)
-fullcycle_set_warnings(fullcycle_lib)
+target_include_directories(fullcycle_config PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fullcycle_config PUBLIC fullcycle_trajectory fullcycle_env_attacks yaml-cpp
+                                              nlohmann_json::nlohmann_json)
+fullcycle_set_warnings(fullcycle_config)
 
-# The experiment runner (trains agents/ learners, so LibTorch comes in through fullcycle_agents).
-target_sources(fullcycle_lib PRIVATE
+# fullcycle_lib: the experiment runner, its config sections and metrics (trains agents/
+# learners, so LibTorch comes in through fullcycle_agents).
+add_library(fullcycle_lib
   agent_config_yaml.cc
-  attack_config_yaml.cc
   compute_setup.cc
   config_checks.cc
   config_keys.cc
@@ -83,7 +85,11 @@ target_sources(fullcycle_lib PRIVATE
   stop_signal.cc
   training_run.cc
 )
-target_link_libraries(fullcycle_lib PUBLIC fullcycle_agents fullcycle_attacks)
+target_include_directories(fullcycle_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(fullcycle_lib PUBLIC fullcycle_config fullcycle_report fullcycle_agents
+                                           fullcycle_attacks spdlog::spdlog)
+fullcycle_set_warnings(fullcycle_lib)
+
 # The commit recorded in every run's config.yaml and train.log, taken on every build (not once at
 # configure time), see cmake/GitCommit.cmake.
 find_package(Git QUIET)

@@ -5,8 +5,9 @@
 #include <stdexcept>
 #include <utility>
 
-#include "lib/experiment_config.h"
+#include "lib/config_file.h"
 #include "lib/yaml_enum.h"
+#include "lib/yaml_fields.h"
 
 namespace fullcycle::lib {
 namespace {
@@ -210,7 +211,7 @@ void CheckAttacksFitEnv(const std::vector<AttackConfig>& list, const env::Highwa
 }
 
 std::vector<AttackConfig> LoadAttacksSection(const std::string& file) {
-  const YAML::Node root = LoadMergedYaml(file);
+  const YAML::Node root = LoadConfigTree(file);
   const YAML::Node section = root["attacks"];
   return ReadAttacksSection(section.IsDefined() ? section : YAML::Node(), file);
 }

@@ -32,13 +32,23 @@ struct OldName {
 
 // Before, configs/ held textbook-DQN configs (dqn.yaml, dqn_action.yaml, ... on defaults.yaml)
 // and configs/paper/ the paper's cells.
+// The textbook variant of `algorithm` without an attack, as configs/ names it now.
+std::string VariantNone(const std::string& algorithm) {
+  return kVariantPrefix + algorithm + "_none.yaml";
+}
+
+// The preset of a Table 2 cell.
+std::string CellFile(const std::string& algorithm, const std::string& setting) {
+  return algorithm + "_" + setting + ".yaml";
+}
+
 std::vector<OldName> OldNames() {
   std::vector<OldName> names = {{"defaults.yaml", std::string(kVariantPrefix) + "base.yaml"}};
   for (const std::string algorithm : kAlgorithms) {
-    names.push_back({algorithm + ".yaml", kVariantPrefix + algorithm + "_none.yaml"});
+    names.push_back({algorithm + ".yaml", VariantNone(algorithm)});
     for (const std::string setting : kSettings) {
-      const std::string cell = algorithm + "_" + setting + ".yaml";
-      names.push_back({"paper/" + cell, cell});
+      const std::string cell = CellFile(algorithm, setting);
+      names.push_back({std::string("paper/").append(cell), cell});
     }
   }
   return names;
@@ -71,12 +81,12 @@ std::vector<fs::path> SearchDirs(const fs::path& exe) {
 
 // `name` as a path, else in the search directories; adds where it looked to `looked`.
 std::optional<fs::path> Locate(const std::string& name, const fs::path& exe, std::string& looked) {
-  const fs::path given(name);
+  fs::path given(name);
   std::error_code missing;  // a name too long for a path is missing too
   if (fs::exists(given, missing)) return given;
   if (given.is_absolute()) return std::nullopt;
   for (const fs::path& dir : SearchDirs(exe)) {
-    const fs::path candidate = dir / given;
+    fs::path candidate = dir / given;
     if (fs::exists(candidate, missing)) return candidate;
     looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
   }

@@ -74,7 +74,7 @@ FieldTable<env::ObservationConfig> MakeObservationTable() {
 
 // A read-only key whose value must be `required` (anything else would change the simulation).
 template <typename T, typename S>
-void AddFixed(FieldTable<S>& table, const std::string& key, T required,
+void AddFixed(FieldTable<S>& table, const std::string& key, const T& required,
               const std::string& meaning) {
   const std::string shown = DefaultText(YamlCodec<T>::Write(required));
   table.AddCustom(

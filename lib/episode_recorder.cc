@@ -71,7 +71,7 @@ AgentDecision DescribeDecision(agents::Learner& learner, std::span<const float> 
 }
 
 EpisodeRecorder::EpisodeRecorder(std::filesystem::path dir, const ExperimentConfig& config,
-                                 RecordingSource source, std::int64_t every)
+                                 const RecordingSource& source, std::int64_t every)
     : dir_(std::move(dir)), header_(RecordingHeader(config, source)), every_(every) {
   if (every_ < 1) throw std::invalid_argument("EpisodeRecorder: every must be >= 1");
   std::error_code error;

@@ -46,8 +46,8 @@ struct RecordingSource {
 class EpisodeRecorder {
  public:
   // Creates `dir`. Throws TrajectoryFileError if it cannot.
-  EpisodeRecorder(std::filesystem::path dir, const ExperimentConfig& config, RecordingSource source,
-                  std::int64_t every = 1);
+  EpisodeRecorder(std::filesystem::path dir, const ExperimentConfig& config,
+                  const RecordingSource& source, std::int64_t every = 1);
   ~EpisodeRecorder();
   EpisodeRecorder(const EpisodeRecorder&) = delete;
   EpisodeRecorder& operator=(const EpisodeRecorder&) = delete;

@@ -3,6 +3,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 
 namespace fullcycle::lib {
@@ -20,7 +21,7 @@ ProgressLine::ProgressLine(bool quiet, double plain_interval_s)
       last_print_(start_) {}
 
 std::string FormatDuration(double seconds) {
-  const auto s = static_cast<long>(seconds + 0.5);
+  const long s = std::lround(seconds);
   char text[32];
   if (s >= 3600) {
     std::snprintf(text, sizeof text, "%ldh%02ldm", s / 3600, (s / 60) % 60);

@@ -8,7 +8,9 @@
 #include <cmath>
 #include <fstream>
 #include <numeric>
+#include <optional>
 #include <set>
+#include <stdexcept>
 
 #include "lib/csv.h"
 
@@ -59,13 +61,21 @@ CsvTable ReadCsv(const fs::path& file) {
   return table;
 }
 
-double ParseDouble(const fs::path& file, const std::string& column, const std::string& text) {
+// `text` as a number if all of it is one.
+std::optional<double> WholeNumber(const std::string& text) {
   try {
     std::size_t used = 0;
     const double value = std::stod(text, &used);
-    if (used == text.size()) return value;
-  } catch (const std::exception&) {
+    return used == text.size() ? std::optional<double>(value) : std::nullopt;
+  } catch (const std::invalid_argument&) {
+    return std::nullopt;
+  } catch (const std::out_of_range&) {
+    return std::nullopt;
   }
+}
+
+double ParseDouble(const fs::path& file, const std::string& column, const std::string& text) {
+  if (const std::optional<double> value = WholeNumber(text)) return *value;
   throw ReportError(file.string() + ": column " + column + ": not a number: \"" + text + "\"");
 }
 
@@ -264,7 +274,7 @@ namespace {
 
 // Table 2's spelling of the algorithms and settings; anything else keeps its own name.
 std::string Label(const std::string& name) {
-  static const std::map<std::string, std::string> kLabels = {
+  static const std::map<std::string, std::string> labels = {
       {"dqn", "DQN"},
       {"double_dqn", "DDQN"},
       {"dueling_dqn", "DuDQN"},
@@ -274,8 +284,8 @@ std::string Label(const std::string& name) {
       {"action", "Action Attack"},
       {"fullcycle", "FullCycle Attack"},
   };
-  const auto it = kLabels.find(name);
-  return it == kLabels.end() ? name : it->second;
+  const auto it = labels.find(name);
+  return it == labels.end() ? name : it->second;
 }
 
 }  // namespace
@@ -301,7 +311,7 @@ std::optional<double> MetricValue(const RunSummary& s, const std::string& metric
 std::optional<double> PaperValue(const std::string& algorithm, const std::string& setting,
                                  const std::string& metric) {
   // Table 2 of the paper: per setting, DQN / DDQN / DuDQN x ALP, FSE, ASP, RR, SR.
-  static const std::map<std::string, std::array<double, 15>> kTable2 = {
+  static const std::map<std::string, std::array<double, 15>> table2 = {
       {"none",
        {40.33, 125, 30.36, 93.67, 43.92, 40.18, 100, 30.47, 100, 43.67, 41.41, 214, 30.55, 100,
         49.19}},
@@ -320,10 +330,10 @@ std::optional<double> PaperValue(const std::string& algorithm, const std::string
   };
   const auto& algorithms = PaperAlgorithms();
   const auto& metrics = MetricNames();
-  const auto row = kTable2.find(setting);
+  const auto row = table2.find(setting);
   const auto a = std::find(algorithms.begin(), algorithms.end(), algorithm);
   const auto m = std::find(metrics.begin(), metrics.end(), metric);
-  if (row == kTable2.end() || a == algorithms.end() || m == metrics.end()) return std::nullopt;
+  if (row == table2.end() || a == algorithms.end() || m == metrics.end()) return std::nullopt;
   const auto column =
       static_cast<std::size_t>((a - algorithms.begin()) * 5 + (m - metrics.begin()));
   return row->second[column];

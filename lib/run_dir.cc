@@ -17,18 +17,23 @@ const std::vector<std::string>& CadenceKeys() {
   return keys;
 }
 
+// The key path of `key` below `path` ("a.b").
+std::string ChildPath(const std::string& path, const std::string& key) {
+  return path.empty() ? key : path + "." + key;
+}
+
 std::optional<std::string> Difference(const Json& saved, const Json& current,
                                       const std::string& path) {
   const auto& cadence = CadenceKeys();
   if (std::find(cadence.begin(), cadence.end(), path) != cadence.end()) return std::nullopt;
   if (saved.is_object() && current.is_object()) {
     for (const auto& [key, value] : current.items()) {
-      const std::string child = path.empty() ? key : path + "." + key;
+      const std::string child = ChildPath(path, key);
       if (!saved.contains(key)) return child + " (not in the saved config)";
       if (auto diff = Difference(saved[key], value, child)) return diff;
     }
     for (const auto& [key, value] : saved.items()) {
-      if (!current.contains(key)) return (path.empty() ? key : path + "." + key) + " (removed)";
+      if (!current.contains(key)) return ChildPath(path, key).append(" (removed)");
     }
     return std::nullopt;
   }

@@ -1,7 +1,7 @@
 // The runner's public face: attack hooks, the CSV columns, and RunTraining around TrainingRun.
 #include "lib/runner.h"
 
-#include "attacks/attack_set.h"
+#include "attacks/observation_chain.h"
 #include "lib/training_run.h"
 
 namespace fullcycle::lib {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "agents/learner.h"
+#include "attacks/observation_chain.h"
 #include "env/types.h"
 #include "lib/csv.h"
 #include "lib/experiment_config.h"
@@ -31,7 +32,7 @@ class DivergenceError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-using ObservationHook = std::function<void(agents::Learner&, std::span<float>)>;
+using ObservationHook = attacks::ObservationHook;
 
 // Where attacks plug in without touching the loop.
 struct RunHooks {

@@ -11,7 +11,7 @@
 
 #include "agents/checkpoint.h"
 #include "agents/learner.h"
-#include "attacks/attack_set.h"
+#include "attacks/observation_chain.h"
 #include "lib/csv.h"
 #include "lib/episode_recorder.h"
 #include "lib/metrics.h"

@@ -179,7 +179,7 @@ class FieldTable {
   // A nested section read by its own table (only the keys given override); its keys are
   // documented as "<key>.<nested key>".
   template <typename M>
-  FieldTable& AddSection(std::string key, M T::*member, FieldTable<M> table) {
+  FieldTable& AddSection(const std::string& key, M T::*member, const FieldTable<M>& table) {
     Field field{key,
                 [member, table](const YAML::Node& node, const YamlPath& path, T& out) {
                   table.Read(node, path, out.*member);
@@ -194,7 +194,7 @@ class FieldTable {
 
   // A nested section that is read and checked but stored nowhere (its keys all read-only).
   template <typename M>
-  FieldTable& AddCheckedSection(std::string key, FieldTable<M> table) {
+  FieldTable& AddCheckedSection(const std::string& key, const FieldTable<M>& table) {
     Field field{key,
                 [table](const YAML::Node& node, const YamlPath& path, T&) {
                   M scratch{};
@@ -209,7 +209,7 @@ class FieldTable {
   // name of its type. An empty `write` makes a read-only key: accepted and checked, but not
   // written back; `default_text` then says its default in the key list, if it has one.
   FieldTable& AddCustom(std::string key, std::string type, KeyDoc doc, Reader read, Writer write,
-                        std::string default_text = "") {
+                        const std::string& default_text = "") {
     auto rows = [key, type, doc, write, default_text](const T& defaults) {
       const std::string shown = write ? DefaultText(write(defaults)) : default_text;
       return std::vector<KeyRow>{{key, type, shown, doc.allowed, doc.meaning}};

@@ -2,8 +2,9 @@
 # Installs FullCycle's build and run dependencies from Debian 12 packages (idempotent).
 # Run as root (or with sudo available). Does nothing when everything is already installed.
 # Usage: install-deps.sh [--slurm]   (--slurm: what the whole test suite needs besides: Slurm and
-# munge, for scripts/slurm-local.sh, Python's torch, for test/python/, and Chromium, for the
-# viewer's browser test; scripts/test.sh uses it)
+# munge, for scripts/slurm-local.sh, Python's torch, for test/python/, Chromium, for the
+# viewer's browser test, clang-format and clang-tidy, for the source checks; scripts/test.sh
+# uses it)
 set -euo pipefail
 
 packages=(
@@ -21,6 +22,7 @@ case "${1:-}" in
     packages+=(python3-torch)    # test/python/checkpoint_read_test.py reads model.pt in Python
     packages+=(chromium)         # test/scripts/viewer_test.py opens fullcycle-view's page
     packages+=(clang-format)     # scripts/check-format.sh
+    packages+=(clang-tidy-19)    # scripts/check-tidy.sh
     ;;
   *) echo "install-deps: unknown option $1 (usage: install-deps.sh [--slurm])" >&2; exit 2 ;;
 esac

@@ -55,10 +55,11 @@ set_tests_properties(sweep_test slurm_sweep_test slurm_local_test PROPERTIES
 # The cluster takes the Slurm ports and both cores.
 set_tests_properties(slurm_sweep_test PROPERTIES SKIP_RETURN_CODE 77 RUN_SERIAL TRUE)
 
-# fullcycle-report and fullcycle-view link no LibTorch (they start at once and build apart).
+# fullcycle-sim, fullcycle-report and fullcycle-view link no LibTorch (they start at once and
+# build apart).
 add_test(NAME torch_free_apps_test
-  COMMAND sh -c "ldd \"$0\" \"$1\" | grep -E 'lib(torch|c10)' && exit 1; ldd \"$0\" >/dev/null"
-    $<TARGET_FILE:fullcycle-report> $<TARGET_FILE:fullcycle-view>)
+  COMMAND sh -c "ldd \"$0\" \"$1\" \"$2\" | grep -E 'lib(torch|c10)' && exit 1; ldd \"$0\" >/dev/null"
+    $<TARGET_FILE:fullcycle-sim> $<TARGET_FILE:fullcycle-report> $<TARGET_FILE:fullcycle-view>)
 
 # fullcycle-view in headless Chromium: records a tiny agent (fullcycle-train --record-every,
 # fullcycle-eval --record), writes the page, and checks the drawn positions, the readout and the

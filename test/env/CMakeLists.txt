@@ -1,5 +1,6 @@
-# Label "unit": run again under the sanitizers by scripts/test.sh (ctest --preset asan -L unit).
-set_property(DIRECTORY APPEND PROPERTY LABELS unit)
+# Labels "unit" and "sim": run again under the sanitizers (ctest --preset asan -L unit) and in
+# Debug, with the cache checks on (ctest --preset debug -L sim), by scripts/test.sh.
+set_property(DIRECTORY APPEND PROPERTY LABELS unit sim)
 fullcycle_add_test(numpy_rng_test numpy_rng_test.cc LIBS fullcycle_env nlohmann_json::nlohmann_json)
 fullcycle_add_test(highway_env_test highway_env_test.cc LIBS fullcycle_env)
 fullcycle_add_test(math_util_test math_util_test.cc LIBS fullcycle_env)

@@ -1,15 +1,18 @@
-# Tests of lib/ and the apps.
-fullcycle_add_test(yaml_fields_test yaml_fields_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(env_config_yaml_test env_config_yaml_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(json_text_test json_text_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(csv_test csv_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(trajectory_file_test trajectory_file_test.cc LIBS fullcycle_lib)
-fullcycle_add_test(replay_golden_test replay_golden_test.cc LIBS fullcycle_lib)
+# Tests of lib/ and the apps. Those of the torch-free libraries (fullcycle_trajectory,
+# fullcycle_config, fullcycle_report, fullcycle_view) link only them.
+fullcycle_add_test(yaml_fields_test yaml_fields_test.cc LIBS fullcycle_config)
+fullcycle_add_test(env_config_yaml_test env_config_yaml_test.cc LIBS fullcycle_config)
+fullcycle_add_test(json_text_test json_text_test.cc LIBS fullcycle_trajectory)
+fullcycle_add_test(csv_test csv_test.cc LIBS fullcycle_report)
+fullcycle_add_test(trajectory_file_test trajectory_file_test.cc LIBS fullcycle_config)
+fullcycle_add_test(replay_golden_test replay_golden_test.cc LIBS fullcycle_config)
+# The recorded trajectories replayed in Debug too, with the model's cache checks on.
+set_property(TEST replay_golden_test APPEND PROPERTY LABELS sim)
 # The viewer's library, without LibTorch.
 fullcycle_add_test(episode_view_test episode_view_test.cc LIBS fullcycle_view)
 
 # fullcycle-sim end to end: the test runs the built binary.
-fullcycle_add_test(fullcycle_sim_test fullcycle_sim_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(fullcycle_sim_test fullcycle_sim_test.cc LIBS fullcycle_config)
 target_compile_definitions(fullcycle_sim_test PRIVATE
   FULLCYCLE_SIM_BINARY="$<TARGET_FILE:fullcycle-sim>")
 add_dependencies(fullcycle_sim_test fullcycle-sim)
@@ -50,7 +53,7 @@ add_dependencies(config_fuzz_test fullcycle-train)
 add_test(NAME config_fuzz_cli_test COMMAND config_fuzz_test "[cli]")
 set_tests_properties(config_fuzz_cli_test PROPERTIES
   ENVIRONMENT "OPENBLAS_NUM_THREADS=1;OMP_NUM_THREADS=1")
-fullcycle_add_test(trajectory_fuzz_test trajectory_fuzz_test.cc LIBS fullcycle_lib)
+fullcycle_add_test(trajectory_fuzz_test trajectory_fuzz_test.cc LIBS fullcycle_config)
 target_compile_definitions(trajectory_fuzz_test PRIVATE
   FULLCYCLE_SIM_BINARY="$<TARGET_FILE:fullcycle-sim>")
 add_dependencies(trajectory_fuzz_test fullcycle-sim)
