@@ -10,7 +10,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <memory>
 #include <regex>
 #include <sstream>
@@ -715,22 +714,11 @@ FuzzRun& Run() { return testing::DeriveOnce<ConfigFuzzer>("tree", kFuzzSeed, kCa
 
 TEST_CASE("every derived config loads or fails in one line naming file and key", "[fuzz]") {
   FuzzRun& run = Run();
-  std::map<std::string, int> failures;
-  int loaded = 0;
-  double slowest = 0.0;
-  for (std::size_t i = 0; i < run.cases.size(); ++i) {
-    const FuzzCase& c = run.cases[i];
-    const testing::FuzzOutcome& o = run.outcomes[i];
-    loaded += o.loaded ? 1 : 0;
-    slowest = std::max(slowest, o.seconds);
-    if (o.failure.empty()) continue;
-    const std::string bucket = o.failure.substr(0, o.failure.find(':'));
-    if (failures[bucket]++ >= 5) continue;  // a few of each kind
-    INFO("case " << i << ": " << c.kind << "\n  file: " << c.file << "\n  error: " << o.error);
-    CHECK(o.failure == "");
-  }
+  const testing::OutcomeSummary summary = testing::SummariseOutcomes(run);
+  for (const std::string& failure : summary.failures) FAIL_CHECK(failure);
+  const std::size_t loaded = summary.loaded;
   WARN(run.cases.size() << " cases: " << loaded << " loaded, " << run.cases.size() - loaded
-                        << " rejected; slowest " << slowest << " s");
+                        << " rejected; slowest " << summary.slowest << " s");
   CHECK(run.cases.size() >= 2000);
   // Both outcomes occur often: the generator is neither too tame nor too wild.
   CHECK(loaded >= 100);

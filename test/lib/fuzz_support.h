@@ -2,6 +2,7 @@
 // bounded run of a built program, and the shape of a one-line error message.
 #pragma once
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <cstddef>
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
+#include <map>
 #include <mutex>
 #include <random>
 #include <string>
@@ -173,6 +175,30 @@ auto& DeriveOnce(const char* subdir, std::uint64_t seed, int count, RunCase run_
   }();
   (void)ready;
   return run;
+}
+
+// What the outcomes of a run add up to: how many cases loaded, the slowest case, and the failures
+// (the first five of each kind, the text before its ':'), each with its case.
+struct OutcomeSummary {
+  std::size_t loaded = 0;
+  double slowest = 0.0;
+  std::vector<std::string> failures;
+};
+
+template <typename Case>
+OutcomeSummary SummariseOutcomes(const FuzzRun<Case>& run) {
+  OutcomeSummary summary;
+  std::map<std::string, int> kinds;
+  for (std::size_t i = 0; i < run.cases.size(); ++i) {
+    const FuzzOutcome& o = run.outcomes[i];
+    summary.loaded += o.loaded ? 1 : 0;
+    summary.slowest = std::max(summary.slowest, o.seconds);
+    if (o.failure.empty() || kinds[o.failure.substr(0, o.failure.find(':'))]++ >= 5) continue;
+    summary.failures.push_back("case " + std::to_string(i) + ": " + run.cases[i].kind +
+                               "\n  file: " + run.cases[i].file + "\n  error: " + o.error +
+                               "\n  failure: " + o.failure);
+  }
+  return summary;
 }
 
 // The number of '\n' in `text`.

@@ -8,7 +8,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -357,21 +356,11 @@ FuzzRun& Run() {
 TEST_CASE("every derived trajectory file loads or fails in one line naming file and line",
           "[fuzz]") {
   FuzzRun& run = Run();
-  std::map<std::string, int> failures;
-  int loaded = 0;
-  double slowest = 0.0;
-  for (std::size_t i = 0; i < run.cases.size(); ++i) {
-    const testing::FuzzOutcome& o = run.outcomes[i];
-    loaded += o.loaded ? 1 : 0;
-    slowest = std::max(slowest, o.seconds);
-    if (o.failure.empty()) continue;
-    if (failures[o.failure.substr(0, o.failure.find(':'))]++ >= 5) continue;
-    INFO("case " << i << ": " << run.cases[i].kind << "\n  file: " << run.cases[i].file
-                 << "\n  error: " << o.error);
-    CHECK(o.failure == "");
-  }
+  const testing::OutcomeSummary summary = testing::SummariseOutcomes(run);
+  for (const std::string& failure : summary.failures) FAIL_CHECK(failure);
+  const std::size_t loaded = summary.loaded;
   WARN(run.cases.size() << " cases: " << loaded << " loaded, " << run.cases.size() - loaded
-                        << " rejected; slowest " << slowest << " s");
+                        << " rejected; slowest " << summary.slowest << " s");
   CHECK(run.cases.size() >= 500);
   CHECK(loaded >= 30);
   CHECK(run.cases.size() - loaded >= 300);
