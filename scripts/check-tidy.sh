@@ -23,9 +23,12 @@ start=$SECONDS
 # clang-tidy's own exit status is not used: under clang, LibTorch's headers instantiate
 # std::vector<c10::IValue> before IValue is complete (GCC, which builds them, does not), errors
 # that clang reports in /usr/include and recovers from. Findings in the project's files count.
+# GCC's own pragmas and warning names are unknown to clang: not findings (-Werror would make
+# them errors in the ci preset).
 # One log per file, so that parallel runs do not interleave their lines.
 printf '%s\0' "${files[@]}" |
   xargs -0 -n 1 -P "$jobs" sh -c '"$0" -p "$1" --quiet --extra-arg=-ferror-limit=0 \
+    --extra-arg=-Wno-unknown-pragmas --extra-arg=-Wno-unknown-warning-option \
     "--header-filter=$2" "$4" >"$3/$(echo "$4" | tr / _).log" 2>&1 || true' \
     "$tidy" "$build" "^$PWD/(env|agents|attacks|lib)/" "$logs"
 log="$logs/all"
