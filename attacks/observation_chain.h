@@ -2,6 +2,7 @@
 // one after another to what the agent sees, each drawing from its own stream of the run seed.
 // Needs LibTorch (the gradients); attack_set.h, the rest of the list, does not.
 #pragma once
+
 #include <functional>
 #include <memory>
 #include <span>

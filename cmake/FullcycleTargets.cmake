@@ -24,10 +24,10 @@ if(NOT FULLCYCLE_IPO)
   message(STATUS "fullcycle: no link-time optimisation (${ipo_message})")
 endif()
 
-# fullcycle_link_time_optimised(<target>): the Release link of an executable optimises the
-# simulator's code across its files (fullcycle_env's objects carry GCC's intermediate code). Told
-# -flto on that link, GCC gives faster code than when its driver starts the link-time step on its
-# own. The apps that step the simulator ask for it; the tests link its ordinary code.
+# fullcycle_link_time_optimised(<target>): -flto=auto on the Release link of an executable.
+# fullcycle_env's objects carry GCC's intermediate code, which any link optimises; told -flto on
+# that link, GCC gives faster code than when its linker plugin starts the link-time step on its
+# own. The apps that step the simulator ask for it; other links (the tests') do not need to.
 function(fullcycle_link_time_optimised target)
   if(FULLCYCLE_IPO)
     target_link_options(${target} PRIVATE $<$<CONFIG:Release>:-flto=auto>)

@@ -26,12 +26,12 @@ function(fullcycle_env_library target)
   # One translation unit: the per-frame hot path crosses files (IDM -> steering control, the
   # kinematic step -> lane search) and gains from inlining across them (docs/speed.md).
   set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
-  # Link-time optimisation in Release builds (same bits, faster: docs/speed.md), for the links
-  # that ask for it (fullcycle_link_time_optimised). Fat objects: they hold GCC's intermediate
-  # code and the ordinary code, so any other link (the tests') takes the ordinary code.
+  # Link-time optimisation in Release builds (same bits, faster: docs/speed.md). The objects hold
+  # GCC's intermediate code only, so every link of them optimises across files (GCC's linker
+  # plugin does so unasked); the apps that step the simulator also pass -flto=auto on their link
+  # (fullcycle_link_time_optimised), which gives faster code.
   if(FULLCYCLE_IPO)
     set_target_properties(${target} PROPERTIES INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
-    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-ffat-lto-objects>)
   endif()
 endfunction()
 

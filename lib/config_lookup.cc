@@ -30,8 +30,6 @@ struct OldName {
   std::string new_name;
 };
 
-// Before, configs/ held textbook-DQN configs (dqn.yaml, dqn_action.yaml, ... on defaults.yaml)
-// and configs/paper/ the paper's cells.
 // The textbook variant of `algorithm` without an attack, as configs/ names it now.
 std::string VariantNone(const std::string& algorithm) {
   return kVariantPrefix + algorithm + "_none.yaml";
@@ -42,6 +40,8 @@ std::string CellFile(const std::string& algorithm, const std::string& setting) {
   return algorithm + "_" + setting + ".yaml";
 }
 
+// Before, configs/ held textbook-DQN configs (dqn.yaml, dqn_action.yaml, ... on defaults.yaml)
+// and configs/paper/ the paper's cells.
 std::vector<OldName> OldNames() {
   std::vector<OldName> names = {{"defaults.yaml", std::string(kVariantPrefix) + "base.yaml"}};
   for (const std::string algorithm : kAlgorithms) {
