@@ -6,6 +6,10 @@
 #include <cmath>
 #include <limits>
 
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
+
 namespace fullcycle::agents {
 
 namespace {
@@ -100,28 +104,28 @@ template <bool kFma>
   });
 }
 
+// The steps are called only through FusedAdamStep, under FlushSubnormals; noinline keeps
+// their arithmetic inside the floating-point mode it sets.
 using AdamStepFn = double (*)(const AdamStepScalars&, std::int64_t, float*, const float*, float*,
                               float*);
 
 #if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx512f,avx2,fma"))) double AdamStepAvx512(
+[[gnu::noinline]] __attribute__((target("avx512f,avx2,fma"))) double AdamStepAvx512(
     const AdamStepScalars& s, std::int64_t n, float* __restrict params,
     const float* __restrict grads, float* __restrict exp_avg, float* __restrict exp_avg_sq) {
   return AdamStep<true>(s, n, params, grads, exp_avg, exp_avg_sq);
 }
 
-__attribute__((target("avx2,fma"))) double AdamStepAvx2(const AdamStepScalars& s, std::int64_t n,
-                                                        float* __restrict params,
-                                                        const float* __restrict grads,
-                                                        float* __restrict exp_avg,
-                                                        float* __restrict exp_avg_sq) {
+[[gnu::noinline]] __attribute__((target("avx2,fma"))) double AdamStepAvx2(
+    const AdamStepScalars& s, std::int64_t n, float* __restrict params,
+    const float* __restrict grads, float* __restrict exp_avg, float* __restrict exp_avg_sq) {
   return AdamStep<true>(s, n, params, grads, exp_avg, exp_avg_sq);
 }
 #endif
 
-double AdamStepPortable(const AdamStepScalars& s, std::int64_t n, float* __restrict params,
-                        const float* __restrict grads, float* __restrict exp_avg,
-                        float* __restrict exp_avg_sq) {
+[[gnu::noinline]] double AdamStepPortable(const AdamStepScalars& s, std::int64_t n,
+                                          float* __restrict params, const float* __restrict grads,
+                                          float* __restrict exp_avg, float* __restrict exp_avg_sq) {
   return AdamStep<false>(s, n, params, grads, exp_avg, exp_avg_sq);
 }
 
@@ -137,6 +141,33 @@ void DivideAllPortable(const AdamStepScalars& s, std::int64_t n, const float* __
                        float* __restrict out) {
   for (std::int64_t i = 0; i < n; ++i) out[i] = DivideBySqrtBias<false>(s, x[i]);
 }
+
+// Adam's arithmetic with subnormals flushed to zero (read as 0 and written as 0: the MXCSR's DAZ
+// and FTZ bits on x86-64, restored on exit; elsewhere nothing changes). A first moment whose
+// gradient stays 0 decays by RN(m b1) into the subnormal range, where the smallest values are
+// fixed points, and each such element then costs a microcoded operation in every step. What the
+// flush drops is below 2^-126 in a moment: it moves a step by less than
+// lr / ((1 - b1) eps) 2^-126 (2^-106 for the paper's lr and eps) and the denominator not at
+// all (sqrt of a subnormal, divided by sqrt(1 - b2^t) >= sqrt(1 - b2), is below half an ulp of
+// eps).
+class FlushSubnormals {
+ public:
+#if defined(__x86_64__) && defined(__GNUC__)
+  FlushSubnormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | kFtz | kDaz); }
+  ~FlushSubnormals() { _mm_setcsr(saved_); }
+#else
+  FlushSubnormals() = default;
+#endif
+  FlushSubnormals(const FlushSubnormals&) = delete;
+  FlushSubnormals& operator=(const FlushSubnormals&) = delete;
+
+ private:
+#if defined(__x86_64__) && defined(__GNUC__)
+  static constexpr unsigned kFtz = 0x8000;
+  static constexpr unsigned kDaz = 0x0040;
+  unsigned saved_;
+#endif
+};
 
 AdamStepFn AdamStepFor(GemmPath path) {
   path = ResolveGemmPath(path);
@@ -170,6 +201,7 @@ AdamStepScalars MakeAdamStepScalars(double lr, double beta1, double beta2, doubl
 // The squared norm of the raw gradients, summed as ChunkedSumOfSquares does.
 double FusedAdamStep(const AdamStepScalars& s, std::int64_t n, float* params, const float* grads,
                      float* exp_avg, float* exp_avg_sq, GemmPath path) {
+  const FlushSubnormals flush;
   if (path == GemmPath::kAuto) {
     static const AdamStepFn selected = AdamStepFor(GemmPath::kAuto);
     return selected(s, n, params, grads, exp_avg, exp_avg_sq);

@@ -30,8 +30,10 @@ AdamStepScalars MakeAdamStepScalars(double lr, double beta1, double beta2, doubl
 //   m = b1 m + (1 - b1) g;  v = b2 v + (1 - b2) g g;
 //   p += -lr/bc1 * m / (sqrt(v) / sqrt(bc2) + eps).
 // Returns sum grad_i^2 of the unscaled gradients (the squared norm, in the same pass). Every
-// operation is correctly rounded float arithmetic, so the result is the same on every `path`
-// (the learner's kernel path, GemmPath in small_gemm.h; kAuto follows FULLCYCLE_GEMM_KERNEL).
+// operation is correctly rounded float arithmetic with subnormal inputs and results flushed to
+// zero (on x86-64; the caller's floating-point mode is restored), so the result is the same on
+// every `path` (the learner's kernel path, GemmPath in small_gemm.h; kAuto follows
+// FULLCYCLE_GEMM_KERNEL).
 double FusedAdamStep(const AdamStepScalars& s, std::int64_t n, float* params, const float* grads,
                      float* exp_avg, float* exp_avg_sq, GemmPath path = GemmPath::kAuto);
 

@@ -88,6 +88,28 @@ TEST_CASE("FusedAdamStep gives the same bits on every kernel path", "[flat_ops]"
   for (const auto& r : results) CHECK(r == results.front());  // bit for bit (no NaN inside)
 }
 
+#if defined(__x86_64__)
+TEST_CASE("FusedAdamStep flushes subnormals and restores the caller's mode", "[flat_ops]") {
+  const float tiny = std::numeric_limits<float>::denorm_min();
+  const float small = std::numeric_limits<float>::min() / 4.0f;  // subnormal
+  for (const GemmPath path : AvailablePaths()) {
+    // A moment at the smallest subnormal is a fixed point of RN(m b1) without the flush; a
+    // subnormal gradient is read as 0.
+    std::vector<float> p = {0.5f, -0.25f, 1.0f}, m = {tiny, -tiny, 0.0f}, v = {0.0f, small, small};
+    const std::vector<float> g = {0.0f, 0.0f, small};
+    const double norm = FusedAdamStep(MakeAdamStepScalars(5e-4, 0.9, 0.999, 1e-8, 7, 1.0f), 3,
+                                      p.data(), g.data(), m.data(), v.data(), path);
+    CHECK(norm == 0.0);
+    CHECK(m == std::vector<float>{0.0f, 0.0f, 0.0f});
+    CHECK(v == std::vector<float>{0.0f, 0.0f, 0.0f});
+    CHECK(p == std::vector<float>{0.5f, -0.25f, 1.0f});
+  }
+  volatile float x = small;  // the caller's arithmetic keeps its subnormals
+  CHECK(x * 0.5f == small / 2.0f);
+  CHECK(x * 0.5f != 0.0f);
+}
+#endif
+
 // The quotient sqrt(v) / sqrt(1 - beta2^step) that Adam computes without a divide on the FMA
 // paths: every significand of x in [1, 2) for the divisors of early, middle and late steps of
 // two beta2 values and for arbitrary divisors (correct rounding depends on the significands only).
