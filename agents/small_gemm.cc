@@ -28,7 +28,6 @@ struct V {
 };
 
 inline V Zero() { return V{}; }
-inline void Prefetch(const float*) {}
 inline V Load(const float* p) {
   V v;
   std::copy_n(p, 16, v.lane);
@@ -84,9 +83,6 @@ namespace avx512 {
 using V = __m512;
 
 inline V Zero() { return _mm512_setzero_ps(); }
-inline void Prefetch(const float* p) {
-  _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0);
-}
 inline V Load(const float* p) { return _mm512_loadu_ps(p); }
 inline __mmask16 FirstLanes(int count) { return static_cast<__mmask16>((1u << count) - 1u); }
 inline V LoadFirst(const float* p, int count) {
@@ -123,9 +119,6 @@ struct V {
 };
 
 inline V Zero() { return {_mm256_setzero_ps(), _mm256_setzero_ps()}; }
-inline void Prefetch(const float* p) {
-  _mm_prefetch(reinterpret_cast<const char*>(p), _MM_HINT_T0);
-}
 inline V Load(const float* p) { return {_mm256_loadu_ps(p), _mm256_loadu_ps(p + 8)}; }
 inline __m256i FirstLanes(int count) {
   return _mm256_cmpgt_epi32(_mm256_set1_epi32(count), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));

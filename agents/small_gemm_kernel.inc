@@ -19,8 +19,9 @@ inline void WithRows(int rows, Body&& body) {
   body.template operator()<kMax>();
 }
 
-// Rows of w ahead of the one in use that the input gradient asks the cache for.
-constexpr std::int64_t kPrefetchRows = 8;
+// Rows of w per block of the input gradient: 128 rows of 1024 columns (512 KiB) stay in L2 while
+// every tile of the batch passes over them.
+constexpr std::int64_t kDxBlock = 128;
 
 inline V LoadPart(const float* p, int count) {
   return count >= kLanes ? Load(p) : LoadFirst(p, count);
@@ -91,19 +92,29 @@ void Forward(const float* x, std::int64_t m, std::int64_t k, const float* w, con
   }
 }
 
-// dx[r, p0 + l] for R rows and VECS vectors of columns starting at p0 (width columns in all).
+// dx[r, p0 + l] for R rows and VECS vectors of columns starting at p0 (width columns in all),
+// over the jn rows of one block of w (dy and w offset to the block).
+enum class DxStart {
+  kFirst,     // the first block: sums from 0, stored in dx
+  kContinue,  // a later block: continues the sums stored in dx (a float stored is exact)
+  kAddTo,     // the only block: sums from 0, added to dx
+};
+
 template <int R, int VECS, bool kFull>
-void InputGradTile(const float* dy, std::int64_t n, const float* w, std::int64_t k, int width,
-                   float* dx, bool accumulate) {
+void InputGradTile(const float* dy, std::int64_t n, const float* w, std::int64_t jn, std::int64_t k,
+                   int width, float* dx, DxStart start) {
   V acc[R][VECS];
 #pragma GCC unroll 32
-  for (auto& row : acc)
+  for (int r = 0; r < R; ++r) {
 #pragma GCC unroll 32
-    for (V& a : row) a = Zero();
-  for (std::int64_t j = 0; j < n; ++j) {
+    for (int v = 0; v < VECS; ++v) {
+      acc[r][v] = start == DxStart::kContinue
+                      ? LoadCols<kFull>(dx + r * k + v * kLanes, width - v * kLanes)
+                      : Zero();
+    }
+  }
+  for (std::int64_t j = 0; j < jn; ++j) {
     const float* w_row = w + j * k;
-#pragma GCC unroll 32
-    for (int v = 0; v < VECS; ++v) Prefetch(w_row + kPrefetchRows * k + v * kLanes);
     V wv[VECS];
 #pragma GCC unroll 32
     for (int v = 0; v < VECS; ++v) wv[v] = LoadCols<kFull>(w_row + v * kLanes, width - v * kLanes);
@@ -120,7 +131,7 @@ void InputGradTile(const float* dy, std::int64_t n, const float* w, std::int64_t
     for (int v = 0; v < VECS; ++v) {
       float* out = dx + r * k + v * kLanes;
       const int count = width - v * kLanes;
-      const V value = accumulate ? Add(LoadPart(out, count), acc[r][v]) : acc[r][v];
+      const V value = start == DxStart::kAddTo ? Add(LoadPart(out, count), acc[r][v]) : acc[r][v];
       if (count >= kLanes) {
         Store(out, value);
       } else {
@@ -130,10 +141,11 @@ void InputGradTile(const float* dy, std::int64_t n, const float* w, std::int64_t
   }
 }
 
-// Row tiles outside: a tile of R rows keeps R x (kDxAccumulators / R) vectors of dx in registers
-// while it streams a strip of w's columns, so fewer rows make wider strips.
-void InputGrad(const float* dy, std::int64_t m, std::int64_t n, const float* w, std::int64_t k,
-               float* dx, bool accumulate) {
+// Every tile of the batch over rows [j0, j0 + jn) of w. A tile of R rows keeps
+// R x (kDxAccumulators / R) vectors of dx in registers while it streams a strip of the block's
+// columns, so fewer rows make wider strips.
+void InputGradBlock(const float* dy, std::int64_t m, std::int64_t n, const float* w, std::int64_t k,
+                    std::int64_t j0, std::int64_t jn, float* dx, DxStart start) {
   for (std::int64_t r = 0; r < m; r += kDxRows) {
     const int rows = static_cast<int>(std::min<std::int64_t>(kDxRows, m - r));
     WithRows<kDxRows>(rows, [&]<int R>() {
@@ -143,12 +155,24 @@ void InputGrad(const float* dy, std::int64_t m, std::int64_t n, const float* w, 
         const int width = static_cast<int>(std::min(kTileWidth, k - p));
         WithRows<kVecs>((width + kLanes - 1) / kLanes, [&]<int VECS>() {
           WithFullness(width, VECS, [&]<bool kFull>() {
-            InputGradTile<R, VECS, kFull>(dy + r * n, n, w + p, k, width, dx + r * k + p,
-                                          accumulate);
+            InputGradTile<R, VECS, kFull>(dy + r * n + j0, n, w + j0 * k + p, jn, k, width,
+                                          dx + r * k + p, start);
           });
         });
       }
     });
+  }
+}
+
+// Blocks of kDxBlock rows of w, so that a block is read from memory once and from L2 by the
+// batch's other row tiles (a strip of W's columns alone, 4 KiB apart, would not stay in any
+// cache). Accumulating into dx takes one block: dx holds what the sums are added to.
+void InputGrad(const float* dy, std::int64_t m, std::int64_t n, const float* w, std::int64_t k,
+               float* dx, bool accumulate) {
+  if (accumulate) return InputGradBlock(dy, m, n, w, k, 0, n, dx, DxStart::kAddTo);
+  for (std::int64_t j0 = 0; j0 < n; j0 += kDxBlock) {
+    const std::int64_t jn = std::min(kDxBlock, n - j0);
+    InputGradBlock(dy, m, n, w, k, j0, jn, dx, j0 == 0 ? DxStart::kFirst : DxStart::kContinue);
   }
 }
 

@@ -45,7 +45,7 @@ struct Shape {
 
 const std::vector<Shape> kShapes = {{1, 20, 1024}, {20, 20, 64},  {20, 1024, 5}, {40, 33, 7},
                                     {3, 1, 1},     {13, 47, 130}, {1, 1024, 9},  {20, 160, 96},
-                                    {11, 16, 17},  {21, 200, 33}};
+                                    {11, 16, 17},  {21, 200, 33}, {20, 70, 300}};
 
 TEST_CASE("GemmForward is the documented dot product on every path", "[small_gemm]") {
   env::NumpyRng rng(3);
