@@ -109,7 +109,12 @@ constexpr int kFwdRows = 4, kFwdCols = 6, kDxRows = 12, kDxAccumulators = 24, kD
 
 }  // namespace avx512
 #pragma GCC diagnostic pop
+#pragma GCC pop_options
 
+// AVX2 and FMA only: this path runs on CPUs without AVX-512, so it must not use its registers
+// or instructions (scripts/check-isa.sh checks the object code).
+#pragma GCC push_options
+#pragma GCC target("avx2,fma")
 namespace avx2 {
 
 // 16 lanes as two 8-lane halves: lo holds lanes 0-7.
@@ -153,8 +158,9 @@ inline float Sum(const V& v) {
   return _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps(s2, s2, 1)));
 }
 
-constexpr int kFwdRows = 2, kFwdCols = 2, kDxRows = 4, kDxAccumulators = 4, kDwRows = 4,
-              kDwVecs = 1;
+// Sized for AVX2's 16 registers (a V is two): 12 accumulators each.
+constexpr int kFwdRows = 1, kFwdCols = 6, kDxRows = 6, kDxAccumulators = 6, kDwRows = 3,
+              kDwVecs = 2;
 
 #include "agents/small_gemm_kernel.inc"
 

@@ -39,6 +39,11 @@ add_test(NAME bench_bad_kernel_test COMMAND fullcycle-bench sim --steps 1 --tria
 set_tests_properties(bench_bad_kernel_test PROPERTIES ENVIRONMENT "FULLCYCLE_POW_KERNEL=foo"
   PASS_REGULAR_EXPRESSION "^fullcycle-bench: FULLCYCLE_POW_KERNEL=foo: expected avx512")
 
+# The AVX2 kernels (products, Adam, pow) contain no AVX-512 instruction, which would stop them on
+# CPUs without it (scripts/check-isa.sh reads the object code of fullcycle-train).
+add_test(NAME isa_test
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-isa.sh $<TARGET_FILE:fullcycle-train>)
+
 # The shell scripts, end to end on the built binaries (label "scripts"; ctest -L scripts).
 # sweep_test: scripts/sweep.sh on this machine. slurm_sweep_test: sweep.sh --slurm on a one-node
 # Slurm cluster it starts (scripts/slurm-local.sh); skipped unless root with slurm-wlm and munge.
