@@ -60,7 +60,9 @@ template <typename Value>
 // needs no divide (the divider is what bounds Adam): q0 = x * RN(1/c) is within an ulp of x / c,
 // its residual x - q0 c is exact in one FMA, and q0 + residual * RN(1/c) rounds to RN(x / c)
 // (Markstein's theorem; the test checks every significand of x for the step's c values).
-// x = inf keeps the divide's inf, where the residual would be NaN.
+// x = inf keeps the divide's inf, where the residual is NaN: c <= 1 makes q >= x for every other
+// x >= 0, so the larger of the two is q, or inf for x = inf (x = sqrt(v) >= 0 or NaN). Written
+// as a compare and select it is one max instruction, which the AVX2 clone vectorises.
 template <bool kFma>
 [[gnu::always_inline]] inline float DivideBySqrtBias(const AdamStepScalars& s, float x) {
   if constexpr (!kFma) {
@@ -69,19 +71,19 @@ template <bool kFma>
     const float q0 = x * s.inv_sqrt_bias_correction2;
     const float residual = std::fma(-q0, s.sqrt_bias_correction2, x);
     const float q = std::fma(residual, s.inv_sqrt_bias_correction2, q0);
-    return x == std::numeric_limits<float>::infinity() ? x : q;  // x = sqrt(v) >= 0 or NaN
+    return q > x ? q : x;
   }
 }
 
 // One Adam element; returns the raw gradient for the norm.
-template <bool kFma>
-[[gnu::always_inline]] inline float AdamElement(const AdamStepScalars& s, bool scaled,
-                                                std::int64_t i, float* __restrict params,
+template <bool kFma, bool kScaled>
+[[gnu::always_inline]] inline float AdamElement(const AdamStepScalars& s, std::int64_t i,
+                                                float* __restrict params,
                                                 const float* __restrict grads,
                                                 float* __restrict exp_avg,
                                                 float* __restrict exp_avg_sq) {
   const float raw = grads[i];
-  const float g = scaled ? raw * s.grad_scale : raw;
+  const float g = kScaled ? raw * s.grad_scale : raw;
   const float m = exp_avg[i] * s.beta1 + s.one_minus_beta1 * g;
   const float v = exp_avg_sq[i] * s.beta2 + s.one_minus_beta2 * g * g;
   exp_avg[i] = m;
@@ -98,9 +100,14 @@ template <bool kFma>
                                               float* __restrict exp_avg,
                                               float* __restrict exp_avg_sq) {
   const AdamStepScalars local = s;  // a copy no store can alias, so the loop vectorises
-  const bool scaled = local.grad_scale != 1.0f;
+  // The scaling is chosen outside the loop: a branch inside keeps the AVX2 clone scalar.
+  if (local.grad_scale != 1.0f) {
+    return ChunkedSumOfSquares(n, [&](std::int64_t i) {
+      return AdamElement<kFma, true>(local, i, params, grads, exp_avg, exp_avg_sq);
+    });
+  }
   return ChunkedSumOfSquares(n, [&](std::int64_t i) {
-    return AdamElement<kFma>(local, scaled, i, params, grads, exp_avg, exp_avg_sq);
+    return AdamElement<kFma, false>(local, i, params, grads, exp_avg, exp_avg_sq);
   });
 }
 
@@ -130,9 +137,9 @@ using AdamStepFn = double (*)(const AdamStepScalars&, std::int64_t, float*, cons
 }
 
 #if defined(__x86_64__) && defined(__GNUC__)
-__attribute__((target("avx2,fma"))) void DivideAllFma(const AdamStepScalars& s, std::int64_t n,
-                                                      const float* __restrict x,
-                                                      float* __restrict out) {
+__attribute__((target("avx2,fma"))) void DivideAllAvx2(const AdamStepScalars& s, std::int64_t n,
+                                                       const float* __restrict x,
+                                                       float* __restrict out) {
   for (std::int64_t i = 0; i < n; ++i) out[i] = DivideBySqrtBias<true>(s, x[i]);
 }
 #endif
@@ -212,7 +219,7 @@ double FusedAdamStep(const AdamStepScalars& s, std::int64_t n, float* params, co
 void DivideBySqrtBiasCorrection(const AdamStepScalars& s, std::int64_t n, const float* x,
                                 float* out, GemmPath path) {
 #if defined(__x86_64__) && defined(__GNUC__)
-  if (ResolveGemmPath(path) != GemmPath::kPortable) return DivideAllFma(s, n, x, out);
+  if (ResolveGemmPath(path) != GemmPath::kPortable) return DivideAllAvx2(s, n, x, out);
 #else
   (void)ResolveGemmPath(path);
 #endif

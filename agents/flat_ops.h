@@ -37,8 +37,9 @@ AdamStepScalars MakeAdamStepScalars(double lr, double beta1, double beta2, doubl
 double FusedAdamStep(const AdamStepScalars& s, std::int64_t n, float* params, const float* grads,
                      float* exp_avg, float* exp_avg_sq, GemmPath path = GemmPath::kAuto);
 
-// out[i] = x[i] / s.sqrt_bias_correction2, correctly rounded, as FusedAdamStep divides on `path`
-// (without a divide where the path has FMA). Exposed for its test.
+// out[i] = x[i] / s.sqrt_bias_correction2 for x[i] >= 0 or NaN, correctly rounded, as
+// FusedAdamStep divides on `path` (without a divide where the path has FMA). Needs
+// 0 < sqrt_bias_correction2 <= 1, as MakeAdamStepScalars gives. Exposed for its test.
 void DivideBySqrtBiasCorrection(const AdamStepScalars& s, std::int64_t n, const float* x,
                                 float* out, GemmPath path = GemmPath::kAuto);
 

@@ -112,7 +112,8 @@ TEST_CASE("FusedAdamStep flushes subnormals and restores the caller's mode", "[f
 
 // The quotient sqrt(v) / sqrt(1 - beta2^step) that Adam computes without a divide on the FMA
 // paths: every significand of x in [1, 2) for the divisors of early, middle and late steps of
-// two beta2 values and for arbitrary divisors (correct rounding depends on the significands only).
+// two beta2 values and for arbitrary divisors <= 1 (correct rounding depends on the significands
+// only).
 TEST_CASE("Adam's divide-free quotient is the correctly rounded one", "[flat_ops]") {
   std::vector<float> x(std::size_t{1} << 23), out(x.size());
   for (std::uint32_t i = 0; i < x.size(); ++i) x[i] = std::bit_cast<float>(0x3f800000u | i);
@@ -123,7 +124,8 @@ TEST_CASE("Adam's divide-free quotient is the correctly rounded one", "[flat_ops
   for (const std::int64_t step : {1, 5, 60}) {
     divisors.push_back(MakeAdamStepScalars(1e-3, 0.9, 0.99, 1e-8, step, 1.0f));
   }
-  for (const float c : {1.9999999f, 1.0000001f, 1.5f, 1.2345678f, 0.0316f}) {
+  // Any significand of c in (0, 1], the range of sqrt(1 - beta2^step).
+  for (const float c : {0.99999994f, 0.50000006f, 0.75f, 0.61728394f, 0.0316f, 1.0f}) {
     AdamStepScalars s;
     s.sqrt_bias_correction2 = c;
     s.inv_sqrt_bias_correction2 = 1.0f / c;
