@@ -1,4 +1,5 @@
-// The register-resident FMA loop: 16 independent accumulators hide the FMA latency on two pipes.
+// The register-resident FMA loop: independent accumulators hide the FMA latency on two pipes
+// (16 of AVX-512's 32 registers; 12 of AVX2's 16, which also hold the two constants).
 #include "apps/bench/fma_peak.h"
 
 #include <algorithm>
@@ -14,6 +15,7 @@ namespace fullcycle::apps {
 namespace {
 
 constexpr int kAccumulators = 16;
+constexpr int kAvx2Accumulators = 12;
 constexpr std::int64_t kIterations = 4'000'000;
 constexpr int kRuns = 5;
 
@@ -45,17 +47,18 @@ __attribute__((target("avx512f"))) float Avx512Loop(std::int64_t iterations) {
 }
 
 __attribute__((target("avx2,fma"))) float Avx2Loop(std::int64_t iterations) {
-  __m256 acc[kAccumulators];
-#pragma GCC unroll 16
-  for (int j = 0; j < kAccumulators; ++j) acc[j] = _mm256_set1_ps(1e-3f * static_cast<float>(j));
+  __m256 acc[kAvx2Accumulators];
+#pragma GCC unroll 12
+  for (int j = 0; j < kAvx2Accumulators; ++j)
+    acc[j] = _mm256_set1_ps(1e-3f * static_cast<float>(j));
   const __m256 scale = _mm256_set1_ps(0.999999f);
   const __m256 shift = _mm256_set1_ps(1e-7f);
   for (std::int64_t i = 0; i < iterations; ++i) {
-#pragma GCC unroll 16
-    for (int j = 0; j < kAccumulators; ++j) acc[j] = _mm256_fmadd_ps(acc[j], scale, shift);
+#pragma GCC unroll 12
+    for (int j = 0; j < kAvx2Accumulators; ++j) acc[j] = _mm256_fmadd_ps(acc[j], scale, shift);
   }
   __m256 sum = acc[0];
-  for (int j = 1; j < kAccumulators; ++j) sum = _mm256_add_ps(sum, acc[j]);
+  for (int j = 1; j < kAvx2Accumulators; ++j) sum = _mm256_add_ps(sum, acc[j]);
   alignas(32) float lanes[8];
   _mm256_store_ps(lanes, sum);
   float total = 0.0f;
@@ -66,14 +69,14 @@ __attribute__((target("avx2,fma"))) float Avx2Loop(std::int64_t iterations) {
 #endif  // FULLCYCLE_FMA_PEAK_X86
 
 template <typename Loop>
-double BestGflops(Loop loop, int lanes) {
+double BestGflops(Loop loop, int lanes, int accumulators) {
   volatile float sink = 0.0f;
   double best = 0.0;
   for (int run = 0; run < kRuns; ++run) {
     const double start = ThreadSeconds();
     sink = sink + loop(kIterations);
     const double seconds = ThreadSeconds() - start;
-    const double flops = 2.0 * lanes * kAccumulators * static_cast<double>(kIterations);
+    const double flops = 2.0 * lanes * accumulators * static_cast<double>(kIterations);
     best = std::max(best, flops / seconds * 1e-9);
   }
   return best;
@@ -81,13 +84,17 @@ double BestGflops(Loop loop, int lanes) {
 
 }  // namespace
 
-FmaPeak MeasureFmaPeak() {
+FmaPeak MeasureFmaPeak(bool with_avx512) {
 #ifdef FULLCYCLE_FMA_PEAK_X86
   __builtin_cpu_init();
-  if (__builtin_cpu_supports("avx512f")) return {BestGflops(Avx512Loop, 16), "avx512"};
-  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
-    return {BestGflops(Avx2Loop, 8), "avx2"};
+  if (with_avx512 && __builtin_cpu_supports("avx512f")) {
+    return {BestGflops(Avx512Loop, 16, kAccumulators), "avx512"};
   }
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) {
+    return {BestGflops(Avx2Loop, 8, kAvx2Accumulators), "avx2"};
+  }
+#else
+  (void)with_avx512;
 #endif
   return {0.0, "none"};
 }

@@ -9,6 +9,8 @@ struct FmaPeak {
   const char* isa = "";  // "avx512" or "avx2" ("none" without either: gflops 0)
 };
 
-FmaPeak MeasureFmaPeak();
+// with_avx512 false: the AVX2 loop even where the CPU has AVX-512 (the peak of the learner's
+// AVX2 path, half the AVX-512 one).
+FmaPeak MeasureFmaPeak(bool with_avx512);
 
 }  // namespace fullcycle::apps

@@ -141,7 +141,8 @@ void PrintHeader(int updates, int trials, const FmaPeak& peak) {
 }
 
 void RunAll(int updates, int trials) {
-  const FmaPeak peak = MeasureFmaPeak();
+  // The peak of the instructions the products use: AVX2's on the AVX2 path.
+  const FmaPeak peak = MeasureFmaPeak(agents::ActiveGemmPath() != agents::GemmPath::kAvx2);
   PrintHeader(updates, trials, peak);
   for (const TrainCase& c : Cases()) {
     const CaseResult r = RunCase(c, updates, trials);
