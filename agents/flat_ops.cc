@@ -4,10 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #if defined(__x86_64__) && defined(__GNUC__)
-#include <immintrin.h>
+#include <xmmintrin.h>  // _mm_getcsr, _mm_setcsr
 #endif
 
 namespace fullcycle::agents {
